@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(heddle VERSION 0.1.0 LANGUAGES CXX)
+
+# Heddle: finite element reference and reduced screener for Jacquard harness congestion.
+# One library per top-level folder (heddle::core, heddle::full, heddle::reduced, heddle::training),
+# one executable `heddle` at the top of the build tree.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+option(HEDDLE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEDDLE_BUILD_TESTS "Build the Catch2 test executables" ON)
+option(HEDDLE_BUILD_BENCH "Build the benchmark commands in bench/" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spectra REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK)
+
+# Warnings and sanitizers as interface targets, linked by every target of the project.
+add_library(heddle_warnings INTERFACE)
+target_compile_options(heddle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+add_library(heddle_sanitizers INTERFACE)
+if(HEDDLE_SANITIZE)
+  target_compile_options(heddle_sanitizers INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=undefined)
+  target_link_options(heddle_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+add_library(heddle_options INTERFACE)
+target_link_libraries(heddle_options INTERFACE heddle_warnings heddle_sanitizers)
+
+add_subdirectory(src)
+add_subdirectory(full)
+add_subdirectory(reduced)
+add_subdirectory(training)
+add_subdirectory(src/cli)
+
+if(HEDDLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEDDLE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

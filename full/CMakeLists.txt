@@ -1,0 +1,22 @@
+# heddle::full: the reference finite element model (beam element, solver, verification cases).
+add_library(heddle_full
+  beam/section.cpp
+  beam/section_law.cpp
+  beam/director_strain.cpp
+  beam/beam_element.cpp
+  model/beam_model.cpp
+  model/beam_term.cpp
+  model/loads.cpp
+  solver/block_sparsity.cpp
+  solver/linear_solver.cpp
+  solver/static_problem.cpp
+  solver/newton.cpp
+  solver/load_path.cpp
+  verify/elastica.cpp
+  verify/beam_cases.cpp
+)
+add_library(heddle::full ALIAS heddle_full)
+target_include_directories(heddle_full PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(heddle_full
+  PUBLIC heddle::core Eigen3::Eigen
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK heddle_options)

@@ -1,0 +1,133 @@
+#include "full/beam/beam_element.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace heddle::full {
+
+namespace {
+
+constexpr double kGaussXi[kGaussPoints] = {-0.57735026918962576451, 0.57735026918962576451};
+
+struct Shape {
+  double N[kElementNodes];
+  double dN[kElementNodes];  // d/dξ
+};
+
+Shape shape(double xi) {
+  return {{0.5 * xi * (xi - 1), 1 - xi * xi, 0.5 * xi * (xi + 1)}, {xi - 0.5, -2 * xi, xi + 0.5}};
+}
+
+const Shape& gauss_shape(int g) {
+  static const Shape s[kGaussPoints] = {shape(kGaussXi[0]), shape(kGaussXi[1])};
+  return s[g];
+}
+
+// A node vector (node n, kind t: 0 = r, 1 = d1, 2 = d2) feeds at most two point vectors.
+struct Feed {
+  int count;
+  int point[2];
+  double weight[2];
+};
+
+Feed feed(const Shape& s, double inv_jac, int n, int t) {
+  const double N = s.N[n], dN = s.dN[n] * inv_jac;
+  if (t == 0) return {1, {0, 0}, {dN, 0}};
+  if (t == 1) return {2, {1, 3}, {N, dN}};
+  return {2, {2, 4}, {N, dN}};
+}
+
+PointValues point_values(const ElementVector& x, const Shape& s, double inv_jac) {
+  PointValues v = PointValues::Zero();
+  for (int n = 0; n < kElementNodes; ++n)
+    for (int t = 0; t < 3; ++t) {
+      const Feed f = feed(s, inv_jac, n, t);
+      for (int k = 0; k < f.count; ++k) v.segment<3>(3 * f.point[k]) += f.weight[k] * x.segment<3>(9 * n + 3 * t);
+    }
+  return v;
+}
+
+}  // namespace
+
+BeamElementReference beam_element_reference(const ElementVector& X) {
+  BeamElementReference ref;
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const Shape& s = gauss_shape(g);
+    Eigen::Vector3d dR = Eigen::Vector3d::Zero();
+    for (int n = 0; n < kElementNodes; ++n) dR += s.dN[n] * X.segment<3>(9 * n);
+    const double J = dR.norm();
+    if (!(J > 0)) throw std::invalid_argument("beam_element_reference: degenerate element (zero length)");
+    ref.jacobian[g] = J;
+    ref.strain[g] = director_strain(point_values(X, s, 1 / J));
+  }
+  return ref;
+}
+
+PointValues beam_point_values(const ElementVector& x, const BeamElementReference& ref, int g) {
+  return point_values(x, gauss_shape(g), 1 / ref.jacobian[g]);
+}
+
+StrainVector beam_stress_resultants(const ElementVector& x, const BeamElementReference& ref,
+                                    const SectionStiffness& D, int g) {
+  return D * (director_strain(beam_point_values(x, ref, g)) - ref.strain[g]);
+}
+
+double beam_element_energy(const ElementVector& x, const BeamElementReference& ref, const SectionStiffness& D) {
+  double W = 0;
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const StrainVector e = director_strain(beam_point_values(x, ref, g)) - ref.strain[g];
+    W += 0.5 * ref.jacobian[g] * e.dot(D * e);
+  }
+  return W;
+}
+
+void beam_element_residual_tangent(const ElementVector& x, const BeamElementReference& ref,
+                                   const SectionStiffness& D, ElementVector& f, ElementMatrix* K,
+                                   const GaussStresses* iteration_stress) {
+  f.setZero();
+  if (K) K->setZero();
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const Shape& s = gauss_shape(g);
+    const double J = ref.jacobian[g], inv_jac = 1 / J;
+    const PointValues v = point_values(x, s, inv_jac);
+    const StrainJacobian B = director_strain_jacobian(v);
+    const StrainVector sigma = D * (director_strain(v) - ref.strain[g]);
+    const PointValues fv = J * (B.transpose() * sigma);
+    PointMatrix Kv;
+    if (K) {
+      const StrainVector& geometric = iteration_stress ? (*iteration_stress)[g] : sigma;
+      Kv = J * (B.transpose() * D * B + director_strain_hessian_contraction(geometric));
+    }
+
+    for (int n = 0; n < kElementNodes; ++n)
+      for (int t = 0; t < 3; ++t) {
+        const int row = 9 * n + 3 * t;
+        const Feed fr = feed(s, inv_jac, n, t);
+        for (int k = 0; k < fr.count; ++k) f.segment<3>(row) += fr.weight[k] * fv.segment<3>(3 * fr.point[k]);
+        if (!K) continue;
+        for (int m = 0; m < kElementNodes; ++m)
+          for (int u = 0; u < 3; ++u) {
+            const Feed fc = feed(s, inv_jac, m, u);
+            auto block = K->block<3, 3>(row, 9 * m + 3 * u);
+            for (int k = 0; k < fr.count; ++k)
+              for (int l = 0; l < fc.count; ++l)
+                block += (fr.weight[k] * fc.weight[l]) * Kv.block<3, 3>(3 * fr.point[k], 3 * fc.point[l]);
+          }
+      }
+  }
+}
+
+GaussStresses beam_linearized_stresses(const ElementVector& x, const ElementVector& dx,
+                                       const BeamElementReference& ref, const SectionStiffness& D) {
+  GaussStresses out;
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const Shape& s = gauss_shape(g);
+    const double inv_jac = 1 / ref.jacobian[g];
+    const PointValues v = point_values(x, s, inv_jac);
+    const PointValues dv = point_values(dx, s, inv_jac);  // the map x -> v is linear
+    out[g] = D * (director_strain(v) - ref.strain[g] + director_strain_jacobian(v) * dv);
+  }
+  return out;
+}
+
+}  // namespace heddle::full

@@ -1,0 +1,169 @@
+#include "full/solver/newton.hpp"
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace heddle::full {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+const char* to_string(NewtonStatus s) {
+  switch (s) {
+    case NewtonStatus::converged: return "converged";
+    case NewtonStatus::max_iterations: return "not converged (iteration limit)";
+    case NewtonStatus::diverged: return "diverged";
+    case NewtonStatus::singular: return "singular tangent";
+  }
+  return "?";
+}
+
+NewtonSolver::NewtonSolver(const StaticProblem& problem, NewtonSettings settings)
+    : problem_(problem), settings_(settings) {}
+
+void NewtonSolver::ensure_pattern() {
+  std::vector<std::uint64_t> revisions;
+  for (const Term* t : problem_.terms()) revisions.push_back(t->coupling_revision());
+  if (pattern_ && revisions == revisions_) return;
+  const auto t0 = Clock::now();
+  CouplingGraph graph(problem_.dof_count() / kBlock);
+  for (const Term* t : problem_.terms()) t->declare_coupling(graph);
+  pattern_ = std::make_unique<BlockSparsity>(graph);
+  K_ = pattern_->make_matrix();
+  revisions_ = std::move(revisions);
+  timings_.pattern_seconds += seconds_since(t0);
+}
+
+void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r, bool with_tangent) {
+  const auto t0 = Clock::now();
+  r.setZero(problem_.dof_count());
+  if (!with_tangent) {
+    for (const Term* t : problem_.terms()) t->assemble(x, lambda, r, nullptr);
+    timings_.assembly_seconds += seconds_since(t0);
+    return;
+  }
+  ensure_pattern();
+  std::fill(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), 0.0);
+  TangentScatter scatter(*pattern_, K_);
+  for (const Term* t : problem_.terms()) t->assemble(x, lambda, r, &scatter);
+
+  // Prescribed DOFs: identity rows and columns, scaled like the rest of the diagonal.
+  double diag_sum = 0, roundoff = 0;
+  int diag_count = 0;
+  for (int j = 0; j < K_.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
+      if (it.row() == j && !problem_.is_prescribed(j)) {
+        diag_sum += std::abs(it.value());
+        ++diag_count;
+        // ε |K_ii| |x_i|: positions scale with the model size, directors are O(1).
+        const double magnitude = (j % kBlock < 3) ? problem_.length_scale() : 1.0;
+        roundoff = std::max(roundoff, std::abs(it.value()) * magnitude);
+      }
+  roundoff_force_ = kRoundoffFactor * std::numeric_limits<double>::epsilon() * roundoff;
+  const double scale = diag_count > 0 && diag_sum > 0 ? diag_sum / diag_count : 1.0;
+  for (int j = 0; j < K_.outerSize(); ++j) {
+    const bool column_fixed = problem_.is_prescribed(j);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
+      if (column_fixed || problem_.is_prescribed(static_cast<int>(it.row())))
+        it.valueRef() = (it.row() == j) ? scale : 0.0;
+  }
+  ++timings_.assemblies;
+  timings_.assembly_seconds += seconds_since(t0);
+}
+
+double NewtonSolver::free_norm(const Eigen::VectorXd& r) const {
+  double s = 0;
+  for (int i = 0; i < r.size(); ++i)
+    if (!problem_.is_prescribed(i)) s += r[i] * r[i];
+  return std::sqrt(s);
+}
+
+Eigen::VectorXd NewtonSolver::reactions(const Eigen::VectorXd& x, double lambda) const {
+  const Eigen::VectorXd r = problem_.residual(x, lambda);
+  Eigen::VectorXd out(problem_.prescribed().size());
+  for (std::size_t k = 0; k < problem_.prescribed().size(); ++k) out[k] = -r[problem_.prescribed()[k].dof];
+  return out;
+}
+
+NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
+  NewtonResult res;
+  problem_.apply_prescribed(x, lambda);
+  for (Term* t : problem_.terms()) t->newton_begin(x);
+  const bool symmetric = problem_.symmetric();
+  const double L = problem_.length_scale();
+  Eigen::VectorXd r, x_prev, dx;
+  double first_norm = -1, prev_norm = -1, alpha = 1, inc = 0;
+  double last_increment = std::numeric_limits<double>::infinity();
+  int halvings = 0;
+
+  for (int iter = 0;; ++iter) {
+    assemble(x, lambda, r, true);
+    const double norm = free_norm(r);
+    // A correction that made the residual explode (large rotations, contact onset) is halved and
+    // retried from the previous iterate, up to line_search_steps times.
+    const bool exploded = !std::isfinite(norm) ||
+                          (prev_norm >= 0 && norm > settings_.line_search_growth * std::max(prev_norm, settings_.residual_floor));
+    if (exploded && halvings < settings_.line_search_steps && prev_norm >= 0) {
+      ++halvings;
+      alpha *= 0.5;
+      x = x_prev + alpha * dx;
+      last_increment = alpha * inc;
+      for (Term* t : problem_.terms()) t->newton_correction(x_prev, dx, alpha);
+      continue;
+    }
+    res.residual_history.push_back(norm);
+    if (!std::isfinite(norm)) {
+      x = x_prev;  // keep the last finite iterate
+      res.status = NewtonStatus::diverged;
+      return res;
+    }
+    if (first_norm < 0) first_norm = norm;
+    double reaction = 0;
+    for (const PrescribedDof& p : problem_.prescribed()) reaction += r[p.dof] * r[p.dof];
+    res.reference_force = std::max({res.reference_force, std::sqrt(reaction), first_norm});
+    const bool residual_ok =
+        norm <= settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
+    if (residual_ok && last_increment <= settings_.increment_tolerance) {
+      res.status = NewtonStatus::converged;
+      return res;
+    }
+    if (res.iterations > 0 && norm > settings_.divergence_factor * std::max(first_norm, settings_.residual_floor)) {
+      res.status = NewtonStatus::diverged;
+      return res;
+    }
+    if (res.iterations >= settings_.max_iterations) {
+      res.status = NewtonStatus::max_iterations;
+      return res;
+    }
+
+    for (const PrescribedDof& p : problem_.prescribed()) r[p.dof] = 0;
+    if (!linear_.factorize(K_, pattern_->fingerprint(), symmetric)) {
+      res.status = NewtonStatus::singular;
+      return res;
+    }
+    dx = linear_.solve(-r);
+    if (!dx.allFinite()) {
+      res.status = NewtonStatus::singular;
+      return res;
+    }
+    inc = 0;
+    for (int i = 0; i < dx.size(); i += kBlock) {
+      for (int c = 0; c < 3; ++c) inc = std::max(inc, std::abs(dx[i + c]) / L);
+      for (int c = 3; c < kBlock; ++c) inc = std::max(inc, std::abs(dx[i + c]));
+    }
+    for (Term* t : problem_.terms()) t->newton_correction(x, dx, 1.0);
+    x_prev = x;
+    prev_norm = norm;
+    alpha = 1;
+    halvings = 0;
+    x += dx;
+    last_increment = inc;
+    ++res.iterations;
+  }
+}
+
+}  // namespace heddle::full

@@ -1,0 +1,96 @@
+#pragma once
+/// \file newton.hpp
+/// Newton-Raphson on the free DOFs of a StaticProblem at fixed load factor λ.
+///
+/// Each iteration assembles R and K = ∂R/∂x over all DOFs into the block pattern, replaces the rows
+/// and columns of prescribed DOFs by a scaled identity (their values are already set), factorizes
+/// with SuiteSparse and updates x. Convergence needs both
+///
+///     ‖R_free‖₂ <= residual_tolerance · F_ref + residual_floor + F_roundoff
+///     (F_ref: the larger of the reactions and the first residual; F_roundoff = 10 ε max|K_ii| |x_i|,
+///     the level below which round-off alone keeps the residual, large when EA ≫ the loads)
+///     ‖Δx‖∞ <= increment_tolerance     (positions divided by the problem's length scale)
+///
+/// Non-convergence is a returned status (never an exception, never NaN in x): the caller cuts back.
+///
+/// Example:
+///   NewtonSolver newton(problem);
+///   NewtonResult res = newton.solve(x, 0.5);
+///   if (res.status != NewtonStatus::converged) { /* restore x, cut the step */ }
+
+#include <Eigen/SparseCore>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "full/solver/block_sparsity.hpp"
+#include "full/solver/linear_solver.hpp"
+#include "full/solver/static_problem.hpp"
+
+namespace heddle::full {
+
+struct NewtonSettings {
+  int max_iterations = 30;
+  double residual_tolerance = 1e-9;    ///< relative to the force scale F_ref
+  double residual_floor = 1e-12;       ///< absolute [N]
+  double increment_tolerance = 1e-9;   ///< on ‖Δx‖∞, positions scaled by the length scale
+  double divergence_factor = 1e10;     ///< residual growth over the first one that counts as divergence
+  int line_search_steps = 6;           ///< halvings tried when a correction gives a non-finite residual
+  /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
+  /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving
+  /// those steps was measured to cost 10x more iterations (docs/theory.md §5).
+  double line_search_growth = std::numeric_limits<double>::infinity();
+};
+
+enum class NewtonStatus { converged, max_iterations, diverged, singular };
+const char* to_string(NewtonStatus s);
+
+struct NewtonResult {
+  NewtonStatus status = NewtonStatus::max_iterations;
+  int iterations = 0;
+  std::vector<double> residual_history;  ///< ‖R_free‖ before each iteration, then the final one
+  double reference_force = 0;            ///< F_ref used in the test [N]
+};
+
+struct SolverTimings {
+  double assembly_seconds = 0;
+  double pattern_seconds = 0;
+  int assemblies = 0;
+};
+
+class NewtonSolver {
+ public:
+  explicit NewtonSolver(const StaticProblem& problem, NewtonSettings settings = {});
+
+  /// Solves R(x, λ) = 0 starting from x (prescribed DOFs are set to their λ values first). On any
+  /// status but converged, x holds the last finite iterate; the caller decides what to keep.
+  NewtonResult solve(Eigen::VectorXd& x, double lambda);
+
+  /// Reactions at the prescribed DOFs: minus the residual there (the force the support applies).
+  Eigen::VectorXd reactions(const Eigen::VectorXd& x, double lambda) const;
+
+  const NewtonSettings& settings() const { return settings_; }
+  NewtonSettings& settings() { return settings_; }
+  const SolverTimings& timings() const { return timings_; }
+  const SparseLinearSolver& linear_solver() const { return linear_; }
+  int dof_count() const { return problem_.dof_count(); }
+
+ private:
+  void ensure_pattern();
+  /// Assembles R (all DOFs) and K with prescribed rows/columns replaced by identity.
+  void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r, bool with_tangent);
+  double free_norm(const Eigen::VectorXd& r) const;
+
+  const StaticProblem& problem_;
+  NewtonSettings settings_;
+  std::vector<std::uint64_t> revisions_;
+  std::unique_ptr<BlockSparsity> pattern_;
+  Eigen::SparseMatrix<double> K_;
+  SparseLinearSolver linear_;
+  SolverTimings timings_;
+  double roundoff_force_ = 0;  // residual level that round-off alone produces [N]
+  static constexpr double kRoundoffFactor = 10;
+};
+
+}  // namespace heddle::full

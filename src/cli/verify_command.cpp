@@ -1,0 +1,204 @@
+#include "src/cli/verify_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "full/verify/beam_cases.hpp"
+#include "src/core/input_error.hpp"
+
+namespace heddle::cli {
+
+namespace {
+
+using nlohmann::json;
+using full::CantileverResult;
+using full::CantileverSpec;
+using full::RollupResult;
+using full::RollupSpec;
+
+// Targets of issue "Foundation" (docs/verification.md).
+constexpr double kCantileverTolDisp = 0.002;  // |error| in w/L and u/L
+constexpr double kCantileverTolRot = 0.005;   // |error| in tip rotation [rad]
+constexpr double kRollupTol = 0.005;          // tip distance from the exact tip / L
+
+struct Check {
+  std::string name;
+  std::string quantity;
+  double value, reference, error, target;
+  bool pass() const { return std::isfinite(error) && std::abs(error) <= target; }
+};
+
+json solver_json(const full::PathResult& p, double seconds) {
+  json j = {{"completed", p.completed}, {"steps", p.steps}, {"newton_iterations", p.iterations},
+            {"cutbacks", p.cutbacks}, {"seconds", seconds}};
+  if (!p.completed) j["failure"] = full::to_string(p.failure.status), j["reached_load_factor"] = p.lambda;
+  return j;
+}
+
+std::vector<Check> cantilever_checks(const CantileverResult& r, const std::string& name) {
+  const bool ok = r.path.completed;
+  auto err = [ok](double a, double b) { return ok ? a - b : std::nan(""); };
+  return {{name, "tip_w_over_L", r.fe.w_over_L, r.reference.w_over_L, err(r.fe.w_over_L, r.reference.w_over_L), kCantileverTolDisp},
+          {name, "tip_u_over_L", r.fe.u_over_L, r.reference.u_over_L, err(r.fe.u_over_L, r.reference.u_over_L), kCantileverTolDisp},
+          {name, "tip_rotation_rad", r.fe.rotation_rad, r.reference.rotation_rad,
+           err(r.fe.rotation_rad, r.reference.rotation_rad), kCantileverTolRot}};
+}
+
+std::vector<Check> rollup_checks(const RollupResult& r, const std::string& name) {
+  const double e = r.path.completed ? r.tip_error_over_L : std::nan("");
+  return {{name, "tip_x_over_L", r.x_over_L, r.reference.x_over_L, r.x_over_L - r.reference.x_over_L, kRollupTol},
+          {name, "tip_y_over_L", r.y_over_L, r.reference.y_over_L, r.y_over_L - r.reference.y_over_L, kRollupTol},
+          {name, "tip_distance_over_L", e, 0.0, e, kRollupTol}};
+}
+
+bool all_pass(const std::vector<Check>& checks) {
+  for (const Check& c : checks)
+    if (!c.pass()) return false;
+  return true;
+}
+
+void print_table(const std::vector<Check>& checks) {
+  std::printf("%-34s %-20s %13s %13s %11s %9s  %s\n", "case", "quantity", "heddle", "reference", "error", "target",
+              "result");
+  for (const Check& c : checks)
+    std::printf("%-34s %-20s %13.6f %13.6f %11.2e %9.1e  %s\n", c.name.c_str(), c.quantity.c_str(), c.value,
+                c.reference, c.error, c.target, c.pass() ? "pass" : "MISS");
+}
+
+json checks_json(const std::vector<Check>& checks) {
+  json a = json::array();
+  for (const Check& c : checks)
+    a.push_back({{"case", c.name}, {"quantity", c.quantity}, {"value", c.value}, {"reference", c.reference},
+                 {"error", std::isfinite(c.error) ? json(c.error) : json(nullptr)}, {"target", c.target},
+                 {"pass", c.pass()}});
+  return a;
+}
+
+std::string cantilever_name(const CantileverSpec& s) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "cantilever K=%g N=%d L/R=%g nu=%g", s.load, s.elements, s.slenderness, s.poisson);
+  return buf;
+}
+
+std::string rollup_name(const RollupSpec& s) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "rollup F=%g N=%d L/R=%g", s.fraction, s.elements, s.slenderness);
+  return buf;
+}
+
+int run_cantilever(const CantileverSpec& spec, bool as_json) {
+  const CantileverResult r = full::run_cantilever(spec);
+  const auto checks = cantilever_checks(r, cantilever_name(spec));
+  if (as_json) {
+    json j = {{"case", "cantilever"}, {"load_K", spec.load}, {"elements", spec.elements},
+              {"slenderness", spec.slenderness}, {"poisson", spec.poisson}};
+    for (const Check& c : checks) {
+      j[c.quantity] = c.value;
+      j["reference"][c.quantity] = c.reference;
+      j["error"][c.quantity] = std::isfinite(c.error) ? json(c.error) : json(nullptr);
+      j["target"][c.quantity] = c.target;
+    }
+    j["pass"] = all_pass(checks);
+    j["solver"] = solver_json(r.path, r.seconds);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_table(checks);
+  }
+  return all_pass(checks) ? kExitOk : kExitFailure;
+}
+
+int run_rollup(const RollupSpec& spec, bool as_json) {
+  const RollupResult r = full::run_rollup(spec);
+  const auto checks = rollup_checks(r, rollup_name(spec));
+  if (as_json) {
+    json j = {{"case", "rollup"}, {"fraction", spec.fraction}, {"elements", spec.elements},
+              {"slenderness", spec.slenderness}, {"poisson", spec.poisson},
+              {"tip_x_over_L", r.x_over_L}, {"tip_y_over_L", r.y_over_L},
+              {"reference", {{"tip_x_over_L", r.reference.x_over_L}, {"tip_y_over_L", r.reference.y_over_L}}},
+              {"tip_distance_over_L", r.tip_error_over_L}, {"target", {{"tip_distance_over_L", kRollupTol}}},
+              {"pass", all_pass(checks)}, {"solver", solver_json(r.path, r.seconds)}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_table(checks);
+  }
+  return all_pass(checks) ? kExitOk : kExitFailure;
+}
+
+// Observed order of convergence of the largest cantilever error between N and 2N elements.
+Check convergence_check(double K) {
+  double e[3];
+  const int n[3] = {5, 10, 20};
+  for (int i = 0; i < 3; ++i) {
+    const CantileverResult r = full::run_cantilever({.load = K, .elements = n[i], .slenderness = 1e4});
+    e[i] = std::max({std::abs(r.fe.w_over_L - r.reference.w_over_L), std::abs(r.fe.u_over_L - r.reference.u_over_L),
+                     std::abs(r.fe.rotation_rad - r.reference.rotation_rad)});
+  }
+  const double order = std::log2(e[1] / e[2]);
+  char name[64];
+  std::snprintf(name, sizeof name, "cantilever K=%g order N=10->20", K);
+  // The element is quadratic: the observed order must be at least 2 (reported, docs/verification.md).
+  return {name, "observed_order", order, 2.0, order >= 2 ? 0.0 : 2.0 - order, 0.0};
+}
+
+int run_all(bool as_json) {
+  std::vector<Check> checks;
+  auto add = [&checks](std::vector<Check> more) { checks.insert(checks.end(), more.begin(), more.end()); };
+  for (double K : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0})
+    add(cantilever_checks(full::run_cantilever({.load = K, .elements = 20}), cantilever_name({.load = K})));
+  for (double slenderness : {100.0, 10000.0}) {
+    const CantileverSpec s{.load = 3, .elements = 20, .slenderness = slenderness};
+    add(cantilever_checks(full::run_cantilever(s), cantilever_name(s)));
+  }
+  checks.push_back(convergence_check(5));
+  for (double F : {0.25, 0.5, 1.0}) {
+    const RollupSpec s{.fraction = F, .elements = 20};
+    add(rollup_checks(full::run_rollup(s), rollup_name(s)));
+  }
+  const bool pass = all_pass(checks);
+  if (as_json) {
+    std::cout << json{{"checks", checks_json(checks)}, {"pass", pass}}.dump(2) << "\n";
+  } else {
+    print_table(checks);
+    int missed = 0;
+    for (const Check& c : checks) missed += !c.pass();
+    std::printf("\n%zu checks, %d missed: %s\n", checks.size(), missed, pass ? "all targets met" : "TARGETS MISSED");
+  }
+  return pass ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, int* status) {
+  CLI::App* verify = app.add_subcommand("verify", "Verification cases against closed-form solutions");
+  verify->require_subcommand(1);
+
+  auto* cant = verify->add_subcommand("cantilever", "Mattiasson's cantilever under a dead tip load (elastica)");
+  auto cs = std::make_shared<CantileverSpec>();
+  auto cjson = std::make_shared<bool>(false);
+  cant->add_option("--load,-K", cs->load, "K = P L^2 / (E I)")->check(CLI::Range(1e-6, full::kMaxElasticaLoad))->capture_default_str();
+  cant->add_option("--elements,-N", cs->elements, "number of 3-node elements")->check(CLI::Range(1, 100000))->capture_default_str();
+  cant->add_option("--slenderness", cs->slenderness, "L / R")->check(CLI::Range(2.0, 1e6))->capture_default_str();
+  cant->add_option("--poisson", cs->poisson, "Poisson's ratio")->check(CLI::Range(0.0, 0.499))->capture_default_str();
+  cant->add_flag("--json", *cjson, "print JSON instead of a table");
+  cant->callback([=] { *status = run_cantilever(*cs, *cjson); });
+
+  auto* roll = verify->add_subcommand("rollup", "Pure bending by an end moment M = F 2 pi E I / L");
+  auto rs = std::make_shared<RollupSpec>();
+  auto rjson = std::make_shared<bool>(false);
+  roll->add_option("--fraction,-F", rs->fraction, "F (1 closes the circle)")->check(CLI::Range(1e-6, 1.5))->capture_default_str();
+  roll->add_option("--elements,-N", rs->elements, "number of 3-node elements")->check(CLI::Range(1, 100000))->capture_default_str();
+  roll->add_option("--slenderness", rs->slenderness, "L / R")->check(CLI::Range(2.0, 1e6))->capture_default_str();
+  roll->add_flag("--json", *rjson, "print JSON instead of a table");
+  roll->callback([=] { *status = run_rollup(*rs, *rjson); });
+
+  auto* all = verify->add_subcommand("all", "Every verification case in a table; exit 1 if any misses its target");
+  auto ajson = std::make_shared<bool>(false);
+  all->add_flag("--json", *ajson, "print JSON instead of a table");
+  all->callback([=] { *status = run_all(*ajson); });
+}
+
+}  // namespace heddle::cli

@@ -1,0 +1,46 @@
+# One Catch2 executable per library, tests mirroring the source folders.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(heddle_test_main OBJECT main.cpp)
+target_link_libraries(heddle_test_main PUBLIC Catch2::Catch2 heddle_options)
+
+function(heddle_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE heddle_test_main Catch2::Catch2 heddle_options)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
+endfunction()
+
+heddle_test_executable(heddle_core_tests core/test_input_error.cpp core/test_atomic_file.cpp)
+target_link_libraries(heddle_core_tests PRIVATE heddle::core)
+
+heddle_test_executable(heddle_full_tests
+  full/test_section.cpp
+  full/test_director_strain.cpp
+  full/test_section_law.cpp
+  full/test_beam_element.cpp
+  full/test_block_sparsity.cpp
+  full/test_loads.cpp
+  full/test_newton.cpp
+  full/test_elastica.cpp
+  full/test_beam_cases.cpp
+)
+target_link_libraries(heddle_full_tests PRIVATE heddle::full)
+
+heddle_test_executable(heddle_reduced_tests reduced/test_reduced_basis.cpp)
+target_link_libraries(heddle_reduced_tests PRIVATE heddle::reduced)
+
+heddle_test_executable(heddle_training_tests training/test_pod.cpp)
+target_link_libraries(heddle_training_tests PRIVATE heddle::training)
+
+# The command line as a user meets it: help, bad input, verification.
+add_test(NAME "cli: --help" COMMAND heddle --help)
+add_test(NAME "cli: verify cantilever --help" COMMAND heddle verify cantilever --help)
+add_test(NAME "cli: bad argument exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
+         "-DARGS=verify;cantilever;--load;abc" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: out-of-range argument exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
+         "-DARGS=verify;rollup;--elements;0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: unknown command exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
+         "-DARGS=frobnicate" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME "cli: verify all" COMMAND heddle verify all)
