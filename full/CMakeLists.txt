@@ -12,6 +12,9 @@ add_library(heddle_full
   solver/static_problem.cpp
   solver/newton.cpp
   solver/load_path.cpp
+  contact/broad_phase.cpp
+  contact/normal_law.cpp
+  contact/friction_law.cpp
   verify/elastica.cpp
   verify/beam_cases.cpp
 )

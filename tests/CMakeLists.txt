@@ -25,6 +25,9 @@ heddle_test_executable(heddle_full_tests
   full/test_newton.cpp
   full/test_elastica.cpp
   full/test_beam_cases.cpp
+  full/test_broad_phase.cpp
+  full/test_normal_law.cpp
+  full/test_friction_law.cpp
 )
 target_link_libraries(heddle_full_tests PRIVATE heddle::full)
 
