@@ -52,18 +52,19 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
   for (const Term* t : problem_.terms()) t->assemble(x, lambda, r, &scatter);
 
   // Prescribed DOFs: identity rows and columns, scaled like the rest of the diagonal.
-  double diag_sum = 0, roundoff = 0;
+  double diag_sum = 0, roundoff2 = 0;
   int diag_count = 0;
   for (int j = 0; j < K_.outerSize(); ++j)
     for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
       if (it.row() == j && !problem_.is_prescribed(j)) {
         diag_sum += std::abs(it.value());
         ++diag_count;
-        // ε |K_ii| |x_i|: positions scale with the model size, directors are O(1).
+        // The residual that a perturbation of x_i by ε |x_i| produces: positions scale with the model
+        // size, directors are O(1).
         const double magnitude = (j % kBlock < 3) ? problem_.length_scale() : 1.0;
-        roundoff = std::max(roundoff, std::abs(it.value()) * magnitude);
+        roundoff2 += std::pow(it.value() * magnitude, 2);
       }
-  roundoff_force_ = kRoundoffFactor * std::numeric_limits<double>::epsilon() * roundoff;
+  roundoff_force_ = kRoundoffFactor * std::numeric_limits<double>::epsilon() * std::sqrt(roundoff2);
   const double scale = diag_count > 0 && diag_sum > 0 ? diag_sum / diag_count : 1.0;
   for (int j = 0; j < K_.outerSize(); ++j) {
     const bool column_fixed = problem_.is_prescribed(j);
@@ -85,7 +86,7 @@ double NewtonSolver::free_norm(const Eigen::VectorXd& r) const {
 Eigen::VectorXd NewtonSolver::reactions(const Eigen::VectorXd& x, double lambda) const {
   const Eigen::VectorXd r = problem_.residual(x, lambda);
   Eigen::VectorXd out(problem_.prescribed().size());
-  for (std::size_t k = 0; k < problem_.prescribed().size(); ++k) out[k] = -r[problem_.prescribed()[k].dof];
+  for (std::size_t k = 0; k < problem_.prescribed().size(); ++k) out[k] = r[problem_.prescribed()[k].dof];
   return out;
 }
 
@@ -127,7 +128,9 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     res.reference_force = std::max({res.reference_force, std::sqrt(reaction), first_norm});
     const bool residual_ok =
         norm <= settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
-    if (residual_ok && last_increment <= settings_.increment_tolerance) {
+    // At the round-off floor the correction is noise (‖K⁻¹‖ times round-off), so only the residual counts.
+    const bool at_roundoff = norm <= roundoff_force_ && res.iterations > 0;
+    if (residual_ok && (last_increment <= settings_.increment_tolerance || at_roundoff)) {
       res.status = NewtonStatus::converged;
       return res;
     }

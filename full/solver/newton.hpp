@@ -7,8 +7,10 @@
 /// with SuiteSparse and updates x. Convergence needs both
 ///
 ///     ‖R_free‖₂ <= residual_tolerance · F_ref + residual_floor + F_roundoff
-///     (F_ref: the larger of the reactions and the first residual; F_roundoff = 10 ε max|K_ii| |x_i|,
-///     the level below which round-off alone keeps the residual, large when EA ≫ the loads)
+///     (F_ref: the larger of the reactions and the first residual; F_roundoff = 10 ε ‖(K_ii |x_i|)_i‖₂
+///     over free DOFs, the residual that representing x in double precision alone produces, large
+///     when EA ≫ the loads and the mesh is fine). Once ‖R‖ is at F_roundoff the correction is noise and
+///     the increment test is waived.
 ///     ‖Δx‖∞ <= increment_tolerance     (positions divided by the problem's length scale)
 ///
 /// Non-convergence is a returned status (never an exception, never NaN in x): the caller cuts back.
@@ -67,7 +69,8 @@ class NewtonSolver {
   /// status but converged, x holds the last finite iterate; the caller decides what to keep.
   NewtonResult solve(Eigen::VectorXd& x, double lambda);
 
-  /// Reactions at the prescribed DOFs: minus the residual there (the force the support applies).
+  /// Reactions at the prescribed DOFs, in the order of problem.prescribed(): the force the support
+  /// applies to the structure, equal to the residual R = f_int − λ f_ext there.
   Eigen::VectorXd reactions(const Eigen::VectorXd& x, double lambda) const;
 
   const NewtonSettings& settings() const { return settings_; }

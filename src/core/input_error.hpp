@@ -23,9 +23,10 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, int line, const std::string& field, const std::string& what) {
     std::string s = file.empty() ? std::string("<command line>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (!field.empty()) s += ": " + field;
-    return s + ": " + what;
+    if (line > 0) s.append(":").append(std::to_string(line));
+    if (!field.empty()) s.append(": ").append(field);
+    s.append(": ").append(what);
+    return s;
   }
   std::string file_;
   int line_;

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Heddle quick start: installs what is missing (Debian 12 packages), builds, and runs.
+#
+#   scripts/quickstart.sh run    build, then run the main job on the shipped default
+#   scripts/quickstart.sh test   build, then run the whole test suite (CTest)
+#   scripts/quickstart.sh asan   build with AddressSanitizer + UBSan (build-asan/), run the tests
+#
+# Needs root (or sudo) only when packages are missing. Nothing is downloaded but Debian packages.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(g++ make cmake libeigen3-dev libspectra-dev libnlopt-cxx-dev libsuitesparse-dev catch2
+          libcli11-dev libtomlplusplus-dev nlohmann-json3-dev)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "quickstart: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {  # build DIR [cmake args...]
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j"$(nproc)"
+}
+
+case "${1:-}" in
+  run)
+    install_missing
+    build build
+    ./build/heddle verify all
+    ;;
+  test)
+    install_missing
+    build build
+    ctest --test-dir build --output-on-failure -j"$(nproc)"
+    ;;
+  asan)
+    install_missing
+    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEDDLE_SANITIZE=ON -DHEDDLE_BUILD_BENCH=OFF
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
+    ;;
+  *)
+    echo "usage: scripts/quickstart.sh run|test|asan" >&2
+    exit 2
+    ;;
+esac
