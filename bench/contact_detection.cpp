@@ -7,7 +7,8 @@
 // Timed per n (median of --repeats runs, std::chrono::steady_clock):
 //   build+query  find_candidate_pairs from scratch;
 //   refit+query  SegmentTree::refit on a moved state, then SegmentTree::self_pairs.
-// The growth exponent is the least-squares slope of log(time) against log(segments).
+// The growth exponent is the least-squares slope of log(time) against log(segments), over all sizes
+// and over the two largest (1 for linear cost, about 1.1 for n log n at these sizes).
 
 #include <algorithm>
 #include <chrono>
@@ -43,24 +44,26 @@ struct Row {
   int beams = 0;
   int segments = 0;
   std::size_t pairs = 0;
-  double build_ms = 0;         ///< median build+query time [ms]
-  double refit_ms = 0;         ///< median refit+query time [ms]
-  bool refit_matches = false;  ///< refit+query gave the pairs of a rebuild on the moved state
+  double build_ms = 0;      ///< median build+query time [ms]
+  double refit_ms = 0;      ///< median refit+query time [ms]
+  bool consistent = false;  ///< every build+query found `pairs` pairs, and refit+query found the
+                            ///< pairs of a rebuild on the moved state
 };
 
 void usage(std::FILE* to) {
-  std::fprintf(to,
-               "usage: heddle-bench-contact [--max-beams N] [--repeats R] [--json] [--help]\n"
-               "  --max-beams N  largest arrangement, in beams (default 10000; runs 10, 100, ... up to N)\n"
-               "  --repeats R    timed runs per figure, the median is reported (default 5)\n"
-               "  --json         print one JSON object instead of the table\n");
+  std::fprintf(
+      to,
+      "usage: heddle-bench-contact [--max-beams N] [--repeats R] [--json] [--help]\n"
+      "  --max-beams N  largest arrangement, in beams, <= 100000 (default 10000; runs 10, 100, ... up to N)\n"
+      "  --repeats R    timed runs per figure, <= 1000, the median is reported (default 5)\n"
+      "  --json         print one JSON object instead of the table\n");
 }
 
-int parse_positive(const char* text, const char* name) {
+int parse_positive(const char* text, const char* name, long most) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < 1 || v > 1000000) {
-    std::fprintf(stderr, "heddle-bench-contact: %s needs a whole number in [1, 1000000], got '%s'\n", name,
+  if (end == text || *end != '\0' || v < 1 || v > most) {
+    std::fprintf(stderr, "heddle-bench-contact: %s needs a whole number in [1, %ld], got '%s'\n", name, most,
                  text);
     std::exit(2);
   }
@@ -77,7 +80,8 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--json") {
       o.json = true;
     } else if ((arg == "--max-beams" || arg == "--repeats") && i + 1 < argc) {
-      (arg == "--repeats" ? o.repeats : o.max_beams) = parse_positive(argv[++i], arg.c_str());
+      const bool repeats = arg == "--repeats";
+      (repeats ? o.repeats : o.max_beams) = parse_positive(argv[++i], arg.c_str(), repeats ? 1000 : 100000);
     } else {
       std::fprintf(stderr, "heddle-bench-contact: unknown or incomplete argument '%s'\n", arg.c_str());
       usage(stderr);
@@ -150,10 +154,11 @@ Row measure(int beams, int repeats, const BroadPhaseSettings& settings) {
   Row row;
   row.beams = beams;
   row.segments = static_cast<int>(rest.size());
-  std::size_t sink = 0;
-  row.build_ms =
-      median_ms(repeats, [&](int) { sink += heddle::full::find_candidate_pairs(rest, settings).size(); });
   row.pairs = heddle::full::find_candidate_pairs(rest, settings).size();
+  bool same_count = true;
+  row.build_ms = median_ms(repeats, [&](int) {
+    same_count = same_count && heddle::full::find_candidate_pairs(rest, settings).size() == row.pairs;
+  });
 
   SegmentTree tree;
   tree.build(rest, settings.margin);
@@ -164,8 +169,7 @@ Row measure(int beams, int repeats, const BroadPhaseSettings& settings) {
     tree.refit(moved[last_state]);
     last = tree.self_pairs(moved[last_state], settings);
   });
-  row.refit_matches = last == heddle::full::find_candidate_pairs(moved[last_state], settings);
-  if (sink != row.pairs * static_cast<std::size_t>(repeats)) row.refit_matches = false;  // keeps `sink` live
+  row.consistent = same_count && last == heddle::full::find_candidate_pairs(moved[last_state], settings);
   return row;
 }
 
@@ -206,7 +210,13 @@ int main(int argc, char** argv) {
     refit_t.push_back(std::max(rows.back().refit_ms, 1e-6));
   }
   const double build_exp = log_slope(segs, build_t), refit_exp = log_slope(segs, refit_t);
-  const bool all_match = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.refit_matches; });
+  // The same slope over the two largest sizes only, where caches and allocation no longer flatter.
+  const auto last_two = [](const std::vector<double>& v) {
+    return v.size() < 2 ? v : std::vector<double>(v.end() - 2, v.end());
+  };
+  const double build_tail = log_slope(last_two(segs), last_two(build_t));
+  const double refit_tail = log_slope(last_two(segs), last_two(refit_t));
+  const bool all_match = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.consistent; });
 
   if (options.json) {
     nlohmann::json j;
@@ -221,9 +231,11 @@ int main(int argc, char** argv) {
                            {"refit_query_ms", r.refit_ms},
                            {"us_per_segment_build", 1e3 * r.build_ms / r.segments},
                            {"us_per_segment_refit", 1e3 * r.refit_ms / r.segments},
-                           {"refit_matches_rebuild", r.refit_matches}});
+                           {"consistent", r.consistent}});
     j["exponent_build_query"] = build_exp;
     j["exponent_refit_query"] = refit_exp;
+    j["exponent_build_query_two_largest"] = build_tail;
+    j["exponent_refit_query_two_largest"] = refit_tail;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("contact broad phase on harness-like arrangements (margin %.2f mm, median of %d runs)\n",
@@ -237,7 +249,11 @@ int main(int argc, char** argv) {
         "growth exponent (least-squares slope of log time vs log segments): build+query %.3f, "
         "refit+query %.3f\n",
         build_exp, refit_exp);
-    std::printf("refit+query equals a rebuild on the moved states: %s\n", all_match ? "yes" : "NO");
+    std::printf(
+        "                           over the two largest sizes only: build+query %.3f, refit+query %.3f\n",
+        build_tail, refit_tail);
+    std::printf("consistent (repeated passes agree, refit+query equals a rebuild): %s\n",
+                all_match ? "yes" : "NO");
   }
   return all_match ? 0 : 1;
 }

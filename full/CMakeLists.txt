@@ -15,8 +15,12 @@ add_library(heddle_full
   contact/broad_phase.cpp
   contact/normal_law.cpp
   contact/friction_law.cpp
+  contact/contact_element.cpp
+  contact/contact_detection.cpp
+  contact/contact_term.cpp
   verify/elastica.cpp
   verify/beam_cases.cpp
+  verify/contact_cases.cpp
 )
 add_library(heddle::full ALIAS heddle_full)
 target_include_directories(heddle_full PUBLIC ${PROJECT_SOURCE_DIR})

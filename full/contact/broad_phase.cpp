@@ -1,6 +1,7 @@
 #include "full/contact/broad_phase.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -16,10 +17,37 @@ void require_margin(double margin, const char* where) {
     throw std::invalid_argument(std::string(where) + ": need margin >= 0, got " + std::to_string(margin));
 }
 
+void require_finite(std::span<const AxisSegment> segments, const char* where) {
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const AxisSegment& s = segments[i];
+    if (!s.a.allFinite() || !s.b.allFinite() || !std::isfinite(s.radius))
+      throw std::invalid_argument(std::string(where) + ": segment " + std::to_string(i) +
+                                  " has a coordinate or radius that is not finite");
+  }
+}
+
 void require_count(std::size_t got, std::size_t want, const char* where) {
   if (got != want)
     throw std::invalid_argument(std::string(where) + ": the tree holds " + std::to_string(want) +
                                 " segments, got " + std::to_string(got));
+}
+
+/// The pairs in (first, second) order in O(n + pairs): a counting sort on `first`, then a sort of each
+/// (short) run on `second`.
+std::vector<SegmentPair> sorted_by_first(std::vector<SegmentPair> pairs, int n) {
+  std::vector<int> start(n + 1, 0);
+  for (const SegmentPair& p : pairs)
+    ++start[p.first + 1];
+  for (int i = 0; i < n; ++i)
+    start[i + 1] += start[i];
+  std::vector<SegmentPair> sorted(pairs.size());
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (const SegmentPair& p : pairs)
+    sorted[next[p.first]++] = p;
+  for (int i = 0; i < n; ++i)
+    std::sort(sorted.begin() + start[i], sorted.begin() + start[i + 1],
+              [](const SegmentPair& u, const SegmentPair& v) { return u.second < v.second; });
+  return sorted;
 }
 
 }  // namespace
@@ -61,6 +89,7 @@ void SegmentTree::build(std::span<const AxisSegment> segments, double margin) {
   require_margin(margin, "SegmentTree::build");
   if (segments.size() > static_cast<std::size_t>(std::numeric_limits<int>::max() / 2))
     throw std::invalid_argument("SegmentTree::build: too many segments");
+  require_finite(segments, "SegmentTree::build");
   const int n = static_cast<int>(segments.size());
   margin_ = margin;
   nodes_.clear();
@@ -75,7 +104,8 @@ void SegmentTree::build(std::span<const AxisSegment> segments, double margin) {
   }
   nodes_.reserve(n + 1);  // leaves hold >= 2 segments (n >= 2), so there are fewer than n nodes
   build_node(centres, 0, n);
-  for (int k = 0; k < n; ++k) items_[k].segment = centres[k].segment;
+  for (int k = 0; k < n; ++k)
+    items_[k].segment = centres[k].segment;
   refit(segments);
 }
 
@@ -86,10 +116,13 @@ int SegmentTree::build_node(std::vector<Centre>& centres, int first, int size) {
   nodes_[id].size = size;
   if (size <= kLeafSize) return id;
 
-  // Median split on the longest axis of the centre bounds: both halves differ by at most one
-  // segment, so the depth is ceil(log2(n / kLeafSize)) + 1 whatever the geometry.
+  // Split at the middle of the longest axis of the centre bounds, which keeps separate clusters apart
+  // (yarn sheet vs heddle shafts). When that leaves fewer than size / 8 segments on one side (or the
+  // centres coincide), split at the median instead. Either way each side keeps at least size / 8
+  // segments, so the depth is O(log n) whatever the geometry.
   float lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = centres[first].point[a];
+  for (int a = 0; a < 3; ++a)
+    lo[a] = hi[a] = centres[first].point[a];
   for (int k = first + 1; k < first + size; ++k)
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], centres[k].point[a]);
@@ -98,15 +131,13 @@ int SegmentTree::build_node(std::vector<Centre>& centres, int first, int size) {
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
-  // Split at the middle of the longest axis, as long as each side keeps at least size / 8 segments;
-  // otherwise split at that order statistic instead.
+
   const auto begin = centres.begin() + first;
   const float middle = 0.5f * (lo[axis] + hi[axis]);
   const auto below = [axis, middle](const Centre& c) { return c.point[axis] < middle; };
   int half = static_cast<int>(std::partition(begin, begin + size, below) - begin);
-  const int least = std::max(1, size / 8);
-  if (half < least || half > size - least) {
-    half = half < least ? least : size - least;
+  if (8 * half < size || 8 * (size - half) < size) {
+    half = size / 2;
     std::nth_element(begin, begin + half, begin + size,
                      [axis](const Centre& u, const Centre& v) { return u.point[axis] < v.point[axis]; });
   }
@@ -119,6 +150,7 @@ int SegmentTree::build_node(std::vector<Centre>& centres, int first, int size) {
 
 void SegmentTree::refit(std::span<const AxisSegment> segments) {
   require_count(segments.size(), items_.size(), "SegmentTree::refit");
+  require_finite(segments, "SegmentTree::refit");
   for (Item& item : items_) {
     const AxisSegment& s = segments[item.segment];
     item.box = segment_box(s, margin_);
@@ -207,7 +239,8 @@ std::vector<SegmentPair> SegmentTree::self_pairs(std::span<const AxisSegment> se
     if (p == q) {
       if (leaf_p) {
         for (int k = np.first; k < np.first + np.size; ++k)
-          for (int l = k + 1; l < np.first + np.size; ++l) test(k, l);
+          for (int l = k + 1; l < np.first + np.size; ++l)
+            test(k, l);
       } else {
         push_self(p + 1);
         push_self(np.right);
@@ -215,7 +248,8 @@ std::vector<SegmentPair> SegmentTree::self_pairs(std::span<const AxisSegment> se
       }
     } else if (leaf_p && leaf_q) {
       for (int k = np.first; k < np.first + np.size; ++k)
-        for (int l = nq.first; l < nq.first + nq.size; ++l) test(k, l);
+        for (int l = nq.first; l < nq.first + nq.size; ++l)
+          test(k, l);
     } else if (!leaf_p && !leaf_q && 2 * np.size >= nq.size && 2 * nq.size >= np.size) {
       push_across(p + 1, q + 1);
       push_across(p + 1, nq.right);
@@ -230,8 +264,7 @@ std::vector<SegmentPair> SegmentTree::self_pairs(std::span<const AxisSegment> se
     }
   }
 
-  std::sort(pairs.begin(), pairs.end());
-  return pairs;
+  return sorted_by_first(std::move(pairs), static_cast<int>(items_.size()));
 }
 
 int SegmentTree::depth() const {

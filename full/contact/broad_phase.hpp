@@ -10,10 +10,12 @@
 /// counts). Two sections of radii r1 and r2 whose axes are closer than r1 + r2 + 2 margin therefore
 /// always form a candidate pair; the narrow phase decides whether they really touch.
 ///
-/// The boxes are kept in a bounding-volume hierarchy (SegmentTree): built top-down by median splits
-/// on the longest axis of the box centroids, stored as a flat array in depth-first order, refitted
-/// bottom-up when the segments move, and queried by an iterative dual-tree traversal of the tree with
-/// itself. Building costs O(n log n), a query O(n log n + number of pairs) for well spread segments.
+/// The boxes are kept in a bounding-volume hierarchy (SegmentTree): built top-down by splitting the
+/// longest axis of the box centres at its middle (at the median when the middle would leave fewer than
+/// 1/8 of the segments on one side), stored as a flat array in depth-first order, refitted bottom-up
+/// when the segments move, and queried by an iterative dual-tree traversal of the tree with itself.
+/// Building costs O(n log n), a query O(n log n + number of pairs) for well spread segments, and the
+/// result is sorted by a counting sort in O(n + pairs).
 ///
 /// Example:
 ///   BroadPhaseSettings s{.margin = 0.2e-3};
@@ -92,21 +94,23 @@ class SegmentTree {
  public:
   static constexpr int kLeafSize = 4;  ///< most segments in a leaf
 
-  /// (Re)builds the tree over the boxes segment_box(s, margin). Throws std::invalid_argument if
-  /// margin < 0. Cost O(n log n).
+  /// (Re)builds the tree over the boxes segment_box(s, margin). Throws std::invalid_argument (leaving
+  /// the tree as it was) if margin < 0 or a coordinate or radius is not finite. Cost O(n log n); the depth is
+  /// at most about 1 + log(n / kLeafSize) / log(8 / 7), and log2(n / kLeafSize) + 1 for evenly spread
+  /// segments.
   void build(std::span<const AxisSegment> segments, double margin);
 
   /// Recomputes all boxes (and beam / index records) bottom-up for moved segments, keeping the topology
   /// and the build margin. The pairs found afterwards are exact; only the pruning may degrade when the
-  /// segments have moved far. Cost O(n). Throws std::invalid_argument unless
-  /// segments.size() == segment_count().
+  /// segments have moved far. Cost O(n). Throws std::invalid_argument (leaving the tree as it was)
+  /// unless segments.size() == segment_count() and all coordinates and radii are finite.
   void refit(std::span<const AxisSegment> segments);
 
-  /// The candidate pairs among the segments the tree was last built or refitted with (passed again for
-  /// their beam and index), with the rules of find_candidate_pairs. The boxes in the tree carry the
-  /// build margin; a different settings.margin is honoured exactly by an overlap slack of
-  /// 2 (settings.margin - margin()). Throws std::invalid_argument unless
-  /// segments.size() == segment_count() and settings.margin >= 0.
+  /// The candidate pairs among the segments the tree was last built or refitted with, with the rules
+  /// of find_candidate_pairs. Pass that same array: its size is checked, while boxes, beams and indices
+  /// are those recorded at the last build or refit. The boxes carry the build margin; a different
+  /// settings.margin is honoured exactly by an overlap slack of 2 (settings.margin - margin()).
+  /// Throws std::invalid_argument unless segments.size() == segment_count() and settings.margin >= 0.
   std::vector<SegmentPair> self_pairs(std::span<const AxisSegment> segments,
                                       const BroadPhaseSettings& settings,
                                       const BeamPairFilter& skip = {}) const;
@@ -136,10 +140,6 @@ class SegmentTree {
     float point[3] = {0, 0, 0};
     int segment = 0;
   };
-  /// Appends the subtree over centres[first, first + size) and returns its node index.
-  int build_node(std::vector<Centre>& centres, int first, int size);
-
-  std::vector<Node> nodes_;
   /// A segment as the tree sees it, stored in tree order so that leaf tests read contiguous memory.
   struct Item {
     AxisBox box;      ///< segment_box(segment, margin_)
@@ -148,6 +148,10 @@ class SegmentTree {
     int index = 0;    ///< likewise
   };
 
+  /// Appends the subtree over centres[first, first + size) and returns its node index.
+  int build_node(std::vector<Centre>& centres, int first, int size);
+
+  std::vector<Node> nodes_;
   std::vector<Item> items_;
   double margin_ = 0;
 };

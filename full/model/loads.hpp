@@ -1,8 +1,9 @@
 #pragma once
 /// \file loads.hpp
-/// External loads as solver Terms, all scaled by the load factor λ.
+/// External loads as solver Terms, functions of the load factor λ.
 ///
-/// - NodalLoadTerm: dead forces on any DOF (on r: a force [N]; on a director: a director force [N m]).
+/// - NodalLoadTerm: dead forces on any DOF (on r: a force [N]; on a director: a director force [N m]),
+///   moving linearly from `start` (λ = 0) to `end` (λ = 1).
 /// - EndMomentTerm: a moment M about a fixed axis m applied through director forces. The load is
 ///   conservative: its potential is −λ M θ, θ the rotation of the node's directors about m, so
 ///   its director forces are λ M w_i (m × d_i) / |P d_i|² (P the projector orthogonal to m, w_i fixed
@@ -19,7 +20,9 @@ namespace heddle::full {
 
 struct NodalLoad {
   int dof = 0;       ///< global DOF index (9 node + component)
-  double value = 0;  ///< force at λ = 1 [N, or N m on a director]
+  double end = 0;    ///< force at λ = 1 [N, or N m on a director]
+  double start = 0;  ///< force at λ = 0 (a load held through a stage has start = end)
+  double value(double lambda) const { return start + lambda * (end - start); }
 };
 
 class NodalLoadTerm final : public Term {

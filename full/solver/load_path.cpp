@@ -45,6 +45,7 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
     previous = x;
     previous_step = step;
     x = trial;
+    newton_.commit_step(x);
     res.lambda = (direction * (to - target) <= 1e-14 * std::abs(span)) ? to : target;
     ++res.steps;
     if (on_step) on_step(res.lambda, nr, x);

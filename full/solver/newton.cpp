@@ -92,8 +92,8 @@ Eigen::VectorXd NewtonSolver::reactions(const Eigen::VectorXd& x, double lambda)
 
 NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   NewtonResult res;
-  problem_.apply_prescribed(x, lambda);
   for (Term* t : problem_.terms()) t->newton_begin(x);
+  problem_.apply_prescribed(x, lambda);
   const bool symmetric = problem_.symmetric();
   const double L = problem_.length_scale();
   Eigen::VectorXd r, x_prev, dx;
@@ -102,8 +102,12 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   int halvings = 0;
 
   for (int iter = 0;; ++iter) {
-    assemble(x, lambda, r, true);
-    const double norm = free_norm(r);
+    double norm = std::numeric_limits<double>::quiet_NaN();
+    if (x.allFinite()) {
+      for (Term* t : problem_.terms()) t->newton_iteration(x);
+      assemble(x, lambda, r, true);
+      norm = free_norm(r);
+    }
     // A correction that made the residual explode (large rotations, contact onset) is halved and
     // retried from the previous iterate, up to line_search_steps times.
     const bool exploded = !std::isfinite(norm) ||

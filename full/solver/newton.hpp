@@ -69,6 +69,11 @@ class NewtonSolver {
   /// status but converged, x holds the last finite iterate; the caller decides what to keep.
   NewtonResult solve(Eigen::VectorXd& x, double lambda);
 
+  /// Tells every term that a load step converged at x (friction history, penalties).
+  void commit_step(const Eigen::VectorXd& x) {
+    for (Term* t : problem_.terms()) t->commit_step(x);
+  }
+
   /// Reactions at the prescribed DOFs, in the order of problem.prescribed(): the force the support
   /// applies to the structure, equal to the residual R = f_int − λ f_ext there.
   Eigen::VectorXd reactions(const Eigen::VectorXd& x, double lambda) const;

@@ -34,11 +34,16 @@ class Term {
   /// Changes whenever declare_coupling would declare something else (contact elements regenerated).
   virtual std::uint64_t coupling_revision() const { return 0; }
 
-  /// Iteration hooks of the Newton solver, for terms that carry iteration state (the MIP stresses of
-  /// the beams). `newton_begin` runs once per solve at the starting x; `newton_correction` after
-  /// every correction dx computed at x (before x += dx). Both default to nothing.
+  /// Hooks of the Newton solver and load stepping, for terms that carry state; all default to nothing.
+  /// - newton_begin: once per solve, at the last converged state (before prescribed DOFs move);
+  /// - newton_iteration: at the top of every iteration, before assembly (contact regenerates its
+  ///   elements from x here, so the coupling revision may change);
+  /// - newton_correction: after every correction dx computed at x (before x += step dx);
+  /// - commit_step: once a load step has converged at x (friction history, penalties).
   virtual void newton_begin(const Eigen::VectorXd& /*x*/) {}
+  virtual void newton_iteration(const Eigen::VectorXd& /*x*/) {}
   virtual void newton_correction(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/, double /*step*/) {}
+  virtual void commit_step(const Eigen::VectorXd& /*x*/) {}
 };
 
 }  // namespace heddle::full

@@ -234,8 +234,9 @@ TEST_CASE("same-beam pairs: none without self contact, beyond the exclusion with
   CHECK(!find_candidate_pairs(coil, settings).empty());
 }
 
-TEST_CASE("the tree stays balanced and handles coincident segments", "[full][broad_phase]") {
-  // 1000 identical segments on 1000 beams: every pair overlaps.
+TEST_CASE("the tree stays shallow and handles coincident segments", "[full][broad_phase]") {
+  // 1000 identical segments on 1000 beams: every pair overlaps, and the median fallback keeps the
+  // tree balanced: ceil(log2(1000 / 4)) + 1 = 9 levels.
   AxisSegment s;
   s.b = Eigen::Vector3d(0, 0, 1);
   s.radius = 0.1;
@@ -245,12 +246,28 @@ TEST_CASE("the tree stays balanced and handles coincident segments", "[full][bro
   SegmentTree tree;
   tree.build(same, 0);
   CHECK(tree.node_count() < same.size());
-  CHECK(tree.depth() <= 10);  // ceil(log2(1000 / 4)) + 1 = 9
+  CHECK(tree.depth() == 9);
   CHECK(tree.self_pairs(same, {}).size() == 1000u * 999u / 2);
+
+  // Clustered data (one far outlier, then a geometric progression) must not make the tree deep:
+  // each split keeps at least 1/8 of the segments on either side.
+  std::vector<AxisSegment> skewed;
+  for (int i = 0; i < 2000; ++i) {
+    AxisSegment t;
+    t.a = Eigen::Vector3d(i == 0 ? 1e6 : std::pow(1.01, i), 0, 0);
+    t.b = t.a + Eigen::Vector3d(0, 0.1, 0);
+    t.radius = 0.01;
+    t.beam = i;
+    skewed.push_back(t);
+  }
+  tree.build(skewed, 0);
+  const double bound = 1 + std::log(2000.0 / SegmentTree::kLeafSize) / std::log(8.0 / 7.0);
+  CHECK(tree.depth() <= bound);
+  CHECK(tree.self_pairs(skewed, {}) == brute_force(skewed, {}));
 
   const auto spread = random_beams(5, 50, 40, 0.03, 0.002, 0.01);
   tree.build(spread, 0.005);
-  CHECK(tree.depth() <= 11);
+  CHECK(tree.depth() <= 1 + std::log(2000.0 / SegmentTree::kLeafSize) / std::log(8.0 / 7.0));
   CHECK(tree.self_pairs(spread, {.margin = 0.005}) == brute_force(spread, {.margin = 0.005}));
 }
 
@@ -266,4 +283,16 @@ TEST_CASE("bad arguments are rejected", "[full][broad_phase]") {
   CHECK_THROWS_AS(tree.refit(fewer), std::invalid_argument);
   CHECK_THROWS_AS(tree.self_pairs(fewer, {}), std::invalid_argument);
   CHECK_THROWS_AS(tree.self_pairs(segments, settings), std::invalid_argument);
+
+  // Non-finite input is refused and leaves the tree as it was.
+  const auto before = tree.self_pairs(segments, {});
+  auto broken = segments;
+  broken[2].b.y() = std::nan("");
+  CHECK_THROWS_AS(tree.build(broken, 0), std::invalid_argument);
+  CHECK_THROWS_AS(tree.refit(broken), std::invalid_argument);
+  broken[2] = segments[2];
+  broken[3].radius = INFINITY;
+  CHECK_THROWS_AS(find_candidate_pairs(broken, {}), std::invalid_argument);
+  CHECK(tree.segment_count() == segments.size());
+  CHECK(tree.self_pairs(segments, {}) == before);
 }

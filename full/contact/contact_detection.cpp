@@ -1,0 +1,237 @@
+#include "full/contact/contact_detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace heddle::full {
+
+namespace {
+
+struct AxisPoint {
+  int element = 0;
+  double xi = 0;
+  Eigen::Vector3d r, tangent, d1, d2;
+};
+
+// Axis point of beam b at chain parameter p (node-index units along beam.nodes).
+AxisPoint axis_at(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, double p) {
+  const int n_el = static_cast<int>(beam.elements.size());
+  const int e = std::clamp(static_cast<int>(std::floor(p / 2)), 0, n_el - 1);
+  const double xi = std::clamp(p - 2 * e - 1, -1.0, 1.0);
+  const double N[3] = {0.5 * xi * (xi - 1), 1 - xi * xi, 0.5 * xi * (xi + 1)};
+  const double dN[3] = {xi - 0.5, -2 * xi, xi + 0.5};
+  AxisPoint a;
+  a.element = beam.elements[e];
+  a.xi = xi;
+  a.r.setZero(), a.tangent.setZero(), a.d1.setZero(), a.d2.setZero();
+  const auto& nodes = m.elements()[a.element].nodes;
+  for (int i = 0; i < 3; ++i) {
+    a.r += N[i] * x.segment<3>(9 * nodes[i]);
+    a.tangent += dN[i] * x.segment<3>(9 * nodes[i]);
+    a.d1 += N[i] * x.segment<3>(9 * nodes[i] + 3);
+    a.d2 += N[i] * x.segment<3>(9 * nodes[i] + 6);
+  }
+  a.tangent.normalize();
+  return a;
+}
+
+// Closest point of beam b's axis to q over the chain parameters [p0, p1].
+double project(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, const Eigen::Vector3d& q,
+               double p0, double p1) {
+  // Polyline first, then Newton on the quadratic axis (parameter derivative by central differences
+  // of the interpolant is exact enough: it is a polynomial of degree 2 per element).
+  double best = p0, best_d = std::numeric_limits<double>::infinity();
+  for (int k = static_cast<int>(std::floor(p0)); k < static_cast<int>(std::ceil(p1)); ++k) {
+    const Eigen::Vector3d a = x.segment<3>(9 * beam.nodes[k]), b = x.segment<3>(9 * beam.nodes[k + 1]);
+    const double t = std::clamp((q - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    const double d = (a + t * (b - a) - q).squaredNorm();
+    if (d < best_d) best_d = d, best = k + t;
+  }
+  for (int it = 0; it < 4; ++it) {
+    const double h = 1e-4;
+    const Eigen::Vector3d r0 = axis_at(m, beam, x, best).r;
+    const Eigen::Vector3d rp = axis_at(m, beam, x, std::min(best + h, p1)).r;
+    const Eigen::Vector3d rm = axis_at(m, beam, x, std::max(best - h, p0)).r;
+    const Eigen::Vector3d dr = (rp - rm) / (std::min(best + h, p1) - std::max(best - h, p0));
+    const Eigen::Vector3d ddr = (rp - 2 * r0 + rm) / (h * h);
+    const double g = (r0 - q).dot(dr), H = dr.squaredNorm() + (r0 - q).dot(ddr);
+    if (!(H > 0)) break;
+    best = std::clamp(best - g / H, p0, p1);
+  }
+  return best;
+}
+
+// Boundary point of an elliptic section (semi-axes a along d1, b along d2) facing direction v.
+Eigen::Vector2d facing(const SectionMoments& s, const AxisPoint& p, const Eigen::Vector3d& v) {
+  const double m1 = v.dot(p.d1.normalized()), m2 = v.dot(p.d2.normalized());
+  const double norm = std::sqrt(s.a * s.a * m1 * m1 + s.b * s.b * m2 * m2);
+  if (!(norm > 1e-14 * s.outer_radius())) return Eigen::Vector2d::Zero();
+  return Eigen::Vector2d(s.a * s.a * m1, s.b * s.b * m2) / norm;
+}
+
+struct Zone {
+  int beam_a, beam_b;
+  int a0, a1, b0, b1;  // node intervals
+};
+
+double chain_length(const Beam& beam, const Eigen::VectorXd& x, int n0, int n1) {
+  double L = 0;
+  for (int k = n0; k < n1; ++k)
+    L += (x.segment<3>(9 * beam.nodes[k + 1]) - x.segment<3>(9 * beam.nodes[k])).norm();
+  return L;
+}
+
+std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
+                                  const std::vector<SegmentPair>& pairs) {
+  // Union-find over candidate pairs of the same beam pair whose indices differ by at most 1.
+  std::vector<int> parent(pairs.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  struct Key {
+    int ba, bb, ia, ib, k;
+  };
+  std::vector<Key> keys;
+  for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+    AxisSegment s = segs[pairs[k].first], t = segs[pairs[k].second];
+    if (s.beam > t.beam) std::swap(s, t);
+    keys.push_back({s.beam, t.beam, s.index, t.index, k});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
+    return std::tie(p.ba, p.bb, p.ia, p.ib) < std::tie(q.ba, q.bb, q.ia, q.ib);
+  });
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    for (std::size_t j = i + 1; j < keys.size(); ++j) {
+      if (keys[j].ba != keys[i].ba || keys[j].bb != keys[i].bb || keys[j].ia > keys[i].ia + 1) break;
+      if (std::abs(keys[j].ib - keys[i].ib) <= 1) parent[find(keys[j].k)] = find(keys[i].k);
+    }
+  std::map<int, Zone> zones;
+  for (const Key& k : keys) {
+    const int root = find(k.k);
+    auto [it, fresh] = zones.try_emplace(root, Zone{k.ba, k.bb, k.ia, k.ia + 1, k.ib, k.ib + 1});
+    if (!fresh) {
+      Zone& z = it->second;
+      z.a0 = std::min(z.a0, k.ia), z.a1 = std::max(z.a1, k.ia + 1);
+      z.b0 = std::min(z.b0, k.ib), z.b1 = std::max(z.b1, k.ib + 1);
+    }
+  }
+  std::vector<Zone> out;
+  for (auto& [root, z] : zones)
+    out.push_back(z);
+  return out;
+}
+
+}  // namespace
+
+std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,
+                                             const DetectionSettings& settings, const ImposedSides& sides) {
+  const auto& beams = model.beams();
+  double smallest_radius = std::numeric_limits<double>::infinity();
+  std::vector<AxisSegment> segs;
+  for (int b = 0; b < static_cast<int>(beams.size()); ++b) {
+    const double R = model.properties()[beams[b].property].section.outer_radius();
+    smallest_radius = std::min(smallest_radius, R);
+    for (int k = 0; k + 1 < static_cast<int>(beams[b].nodes.size()); ++k)
+      segs.push_back({x.segment<3>(9 * beams[b].nodes[k]), x.segment<3>(9 * beams[b].nodes[k + 1]), R, b, k});
+  }
+  if (segs.empty()) return {};
+  const double margin = settings.margin > 0 ? settings.margin : smallest_radius;
+  const auto pairs = find_candidate_pairs(segs, {.margin = margin}, settings.skip);
+
+  std::vector<DetectedContact> out;
+  for (Zone z : proximity_zones(segs, pairs)) {
+    // The sampled beam is the one with the longer interval
+    // (10 % hysteresis so that equal intervals keep the lower beam as A from one iteration to the next)
+    if (chain_length(beams[z.beam_b], x, z.b0, z.b1) > 1.1 * chain_length(beams[z.beam_a], x, z.a0, z.a1)) {
+      std::swap(z.beam_a, z.beam_b);
+      std::swap(z.a0, z.b0);
+      std::swap(z.a1, z.b1);
+    }
+    const Beam& A = beams[z.beam_a];
+    const Beam& B = beams[z.beam_b];
+    const SectionMoments& sa = model.properties()[A.property].section;
+    const SectionMoments& sb = model.properties()[B.property].section;
+    const double Ra = sa.outer_radius(), Rb = sb.outer_radius();
+    const double reach = Ra + Rb + margin;
+    // B's interval grows by one node each side so projections are not clipped at the zone's edge.
+    const double q0 = std::max(0, z.b0 - 1), q1 = std::min(static_cast<int>(B.nodes.size()) - 1, z.b1 + 1);
+    const double length = chain_length(A, x, z.a0, z.a1);
+    const double spacing = settings.spacing_fraction * std::min(Ra, Rb);
+    const int samples =
+        std::clamp(static_cast<int>(std::ceil(length / spacing)) + 1, 2, 4 * (z.a1 - z.a0) + 1);
+    struct Sample {
+      double pa, pb, dist;
+    };
+    auto flush = [&](std::vector<Sample>& run) {
+      if (run.empty()) return;
+      const auto min_it =
+          std::min_element(run.begin(), run.end(), [](auto& p, auto& q) { return p.dist < q.dist; });
+      const AxisPoint pa = axis_at(model, A, x, min_it->pa), pb = axis_at(model, B, x, min_it->pb);
+      // A crossing has a V-shaped distance: within R_min of its minimum d over a length
+      // 2 sqrt(2 d R_min) / sin φ along A. A longer near-minimum stretch is a wrap or a parallel
+      // contact (a yarn along a ring, over a cylinder), which keeps every sample.
+      const double r_min = std::min(Ra, Rb);
+      double first = min_it->pa, last = min_it->pa;
+      for (const Sample& s : run)
+        if (s.dist <= min_it->dist + r_min) first = std::min(first, s.pa), last = std::max(last, s.pa);
+      const double per_node = length / (z.a1 - z.a0);
+      const double sin_phi = std::max(0.1, pa.tangent.cross(pb.tangent).norm());
+      const bool crossing = (last - first) * per_node < 4 * std::sqrt(2 * min_it->dist * r_min) / sin_phi;
+      std::vector<Sample> points = run;
+      if (crossing) {
+        Sample s = *min_it;  // refine to the closest pair of axis points by alternating projection
+        for (int it = 0; it < 12; ++it) {
+          s.pb = project(model, B, x, axis_at(model, A, x, s.pa).r, q0, q1);
+          s.pa = project(model, A, x, axis_at(model, B, x, s.pb).r, z.a0, z.a1);
+        }
+        points = {s};
+      }
+      const double dp = double(z.a1 - z.a0) / (samples - 1);
+      for (const Sample& s : points) {
+        const AxisPoint a = axis_at(model, A, x, s.pa), b = axis_at(model, B, x, s.pb);
+        Eigen::Vector3d d = b.r - a.r;
+        Eigen::Vector3d n;
+        if (d.norm() > 1e-3 * (Ra + Rb)) {
+          n = d.normalized();
+        } else {
+          n = a.tangent.cross(b.tangent);
+          if (n.norm() < 1e-6) n = a.tangent.unitOrthogonal();
+          n.normalize();
+        }
+        const auto key = std::minmax(z.beam_a, z.beam_b);
+        if (auto it = sides.find({key.first, key.second}); it != sides.end()) {
+          const Eigen::Vector3d side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
+          if (n.dot(side) < 0) n = -n;
+        }
+        out.push_back({z.beam_a,
+                       z.beam_b,
+                       {a.element, a.xi, facing(sa, a, n)},
+                       {b.element, b.xi, facing(sb, b, -n)},
+                       n,
+                       s.pa,
+                       dp});
+      }
+      run.clear();
+    };
+    std::vector<Sample> run;
+    for (int i = 0; i < samples; ++i) {
+      const double pa = z.a0 + (z.a1 - z.a0) * double(i) / (samples - 1);
+      const Eigen::Vector3d ra = axis_at(model, A, x, pa).r;
+      const double pb = project(model, B, x, ra, q0, q1);
+      const double dist = (axis_at(model, B, x, pb).r - ra).norm();
+      if (dist < reach) {
+        run.push_back({pa, pb, dist});
+      } else {
+        flush(run);
+      }
+    }
+    flush(run);
+  }
+  return out;
+}
+
+}  // namespace heddle::full

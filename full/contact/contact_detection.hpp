@@ -1,0 +1,58 @@
+#pragma once
+/// \file contact_detection.hpp
+/// From a configuration to contact elements: segments -> broad phase -> proximity zones -> points ->
+/// surface particles, normals and gaps (seed §2.2, docs/theory.md §6).
+///
+/// 1. Every node-to-node piece of every beam axis is an AxisSegment; a bounding-volume tree gives the
+///    candidate pairs on different beams (broad_phase.hpp), O(n log n).
+/// 2. A proximity zone is a connected run of candidate pairs of one beam pair (indices within 1 on
+///    both beams): a pair of intervals on the two axes.
+/// 3. The zone's sampled beam S (the one with the longer interval) is sampled at a fraction of the
+///    smaller radius; each sample is projected on the other axis O. The mean of the two axis points is
+///    the intermediate geometry; samples within R_S + R_O + margin are kept.
+/// 4. A run of kept samples whose distance has a clear interior minimum while the tangents cross at
+///    more than 30° is a crossing: one point, refined to the closest pair of axis points. Otherwise
+///    (a yarn along a ring, over a cylinder) every kept sample is a point.
+/// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
+///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
+///    side (starting configurations, seed §5.3.1). The particles are the section boundary points
+///    facing each other along n.
+
+#include <Eigen/Core>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "full/contact/broad_phase.hpp"
+#include "full/contact/contact_element.hpp"
+#include "full/model/beam_model.hpp"
+
+namespace heddle::full {
+
+struct DetectionSettings {
+  double margin = 0;              ///< search distance beyond the two radii [m]; 0: the smallest radius
+  double spacing_fraction = 0.5;  ///< point spacing along a zone / the smaller radius
+  BeamPairFilter skip;            ///< beam pairs never in contact (parts joined by a junction)
+};
+
+/// Imposed sides: for the beam pair (a, b) with a < b, the direction along which b lies from a.
+using ImposedSides = std::map<std::pair<int, int>, Eigen::Vector3d>;
+
+/// A contact point found by detection, before laws and history.
+struct DetectedContact {
+  int beam_a = 0, beam_b = 0;  ///< A is the sampled beam of the zone
+  SurfaceParticle a, b;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, from A to B
+  double parameter_a = 0;  ///< position along A in node-index units (for history transfer)
+  double spacing = 0;      ///< sample spacing there, same units
+};
+
+std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,
+                                             const DetectionSettings& settings, const ImposedSides& sides);
+
+/// The 3 node indices of element e.
+inline std::array<int, 3> element_nodes(const BeamModel& model, int e) {
+  return model.elements()[e].nodes;
+}
+
+}  // namespace heddle::full

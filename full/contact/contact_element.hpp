@@ -1,0 +1,77 @@
+#pragma once
+/// \file contact_element.hpp
+/// A contact element: two material particles on the surfaces of beams A and B, a unit normal n from A
+/// to B, and the normal and frictional forces between them (seed §2.2-2.3, docs/theory.md §6).
+///
+/// Each particle is x_P = Σ_i N_i(ξ) (r_i + a1 d1_i + a2 d2_i) over the 3 nodes of its element, with
+/// section coordinates (a1, a2) on the section boundary. While the element lives (one Newton
+/// iteration: the contact set is regenerated at every iteration), n and the particles are fixed, so
+///
+///     gap g = n · (x_B − x_A),        slip Δs = P_n [(x_B − x_A) − (x_B − x_A)|step start]
+///
+/// are linear in the 54 DOFs of the two elements: ∂g/∂q = nᵀ C, ∂Δs/∂q = P_n C with C = ∂(x_B − x_A)/∂q
+/// a scalar per node vector times I3. With N = f_N(g) (normal_law.hpp) and T from the regularized
+/// Coulomb law (friction_law.hpp) on the trial elastic slip u = u_hist + Δs,
+///
+///     r = −N ∂g/∂q + (∂Δs/∂q)ᵀ T
+///     K = −f_N'(g) ∂gᵀ∂g + (∂Δs/∂q)ᵀ [∂T/∂u ∂Δs/∂q + ∂T/∂N f_N'(g) ∂g/∂q]
+///
+/// The last term makes K unsymmetric when μ > 0 (UMFPACK); without friction K is symmetric.
+
+#include <Eigen/Core>
+#include <array>
+
+namespace heddle::full {
+
+inline constexpr int kContactNodes = 6;
+inline constexpr int kContactDofs = 9 * kContactNodes;
+using ContactVector = Eigen::Matrix<double, kContactDofs, 1>;
+using ContactMatrix = Eigen::Matrix<double, kContactDofs, kContactDofs>;
+
+/// A material particle of a beam surface: element, axis coordinate ξ ∈ [-1, 1], section coordinates.
+struct SurfaceParticle {
+  int element = 0;
+  double xi = 0;
+  Eigen::Vector2d section = Eigen::Vector2d::Zero();  ///< (a1, a2) [m], along d1 and d2
+};
+
+/// The linear map q -> x_B − x_A of an element pair: per node (A's three, then B's), the weights of
+/// r, d1 and d2 (negative for A).
+struct ContactMap {
+  std::array<int, kContactNodes> nodes{};
+  Eigen::Matrix<double, kContactNodes, 3> weight = Eigen::Matrix<double, kContactNodes, 3>::Zero();
+
+  /// x_B − x_A for the 54 gathered DOFs.
+  Eigen::Vector3d relative_position(const ContactVector& q) const;
+  /// ∂(v · (x_B − x_A))/∂q for a fixed vector v.
+  ContactVector directional_gradient(const Eigen::Vector3d& v) const;
+};
+
+/// The map for particle a on the element with nodes `nodes_a` and particle b on `nodes_b`.
+ContactMap contact_map(const std::array<int, 3>& nodes_a, const SurfaceParticle& a,
+                       const std::array<int, 3>& nodes_b, const SurfaceParticle& b);
+
+struct ContactLaws {
+  double penalty = 0;               ///< k [N/m]
+  double regularization = 0;        ///< g0 [m]
+  double friction = 0;              ///< μ
+  double tangential_stiffness = 0;  ///< k_t [N/m]
+};
+
+struct ContactResponse {
+  double gap = 0;                                            ///< g [m]
+  double normal_force = 0;                                   ///< N >= 0 [N]
+  Eigen::Vector3d friction_force = Eigen::Vector3d::Zero();  ///< T, acting on B as −T [N]
+  Eigen::Vector3d elastic_slip = Eigen::Vector3d::Zero();    ///< to keep as history if the step converges
+  bool sliding = false;
+};
+
+/// Residual (and tangent when K is not null) of one contact element at DOFs q (54, gathered through
+/// map.nodes), with q_start the same DOFs at the start of the step and u_hist the elastic slip
+/// carried from the last converged step (already in the tangent plane of n).
+ContactResponse contact_residual_tangent(const ContactMap& map, const Eigen::Vector3d& normal,
+                                         const ContactVector& q, const ContactVector& q_start,
+                                         const Eigen::Vector3d& history_slip, const ContactLaws& laws,
+                                         ContactVector& r, ContactMatrix* K);
+
+}  // namespace heddle::full

@@ -1,0 +1,180 @@
+#include "full/contact/contact_term.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "full/contact/normal_law.hpp"
+
+namespace heddle::full {
+
+ContactTerm::ContactTerm(const BeamModel& model, ContactSettings settings)
+    : model_(model), settings_(settings) {
+  if (settings_.friction < 0) throw std::invalid_argument("ContactSettings: friction must be >= 0");
+  if (!(settings_.penetration_fraction > 0))
+    throw std::invalid_argument("ContactSettings: penetration_fraction must be > 0");
+  if (!(settings_.regularization_fraction > 0) || settings_.regularization_fraction > 1)
+    throw std::invalid_argument("ContactSettings: regularization_fraction must be in (0, 1]");
+  double E = std::numeric_limits<double>::infinity(), R = E;
+  for (const BeamProperty& p : model.properties()) {
+    E = std::min(E, p.material.young);
+    R = std::min(R, p.section.outer_radius());
+  }
+  default_penalty_ = settings_.initial_penalty > 0 ? settings_.initial_penalty : 1e-3 * E * R;
+  smallest_radius_ = R;
+}
+
+void ContactTerm::impose_side(int beam_a, int beam_b, const Eigen::Vector3d& direction) {
+  if (beam_a == beam_b) throw std::invalid_argument("impose_side: needs two different beams");
+  const Eigen::Vector3d d = direction.normalized();
+  if (beam_a < beam_b)
+    sides_[{beam_a, beam_b}] = d;
+  else
+    sides_[{beam_b, beam_a}] = -d;
+}
+
+double ContactTerm::min_radius(int a, int b) const {
+  return std::min(model_.properties()[model_.beams()[a].property].section.outer_radius(),
+                  model_.properties()[model_.beams()[b].property].section.outer_radius());
+}
+
+double ContactTerm::allowed_penetration(int a, int b) const {
+  return settings_.penetration_fraction * min_radius(a, b);
+}
+
+double ContactTerm::penalty(int a, int b) const {
+  const auto it = penalties_.find(std::minmax(a, b));
+  return it == penalties_.end() ? default_penalty_ : it->second;
+}
+
+ContactLaws ContactTerm::laws(const Element& e) const {
+  const double k = penalty(e.where.beam_a, e.where.beam_b);
+  return {k, settings_.regularization_fraction * allowed_penetration(e.where.beam_a, e.where.beam_b),
+          settings_.friction, settings_.tangential_stiffness_factor * k};
+}
+
+ContactResponse ContactTerm::evaluate(const Element& e, const Eigen::VectorXd& x, ContactVector* r,
+                                      ContactMatrix* K) const {
+  ContactVector q, q0, rr;
+  for (int n = 0; n < kContactNodes; ++n) {
+    q.segment<9>(9 * n) = x.segment<9>(9 * e.map.nodes[n]);
+    q0.segment<9>(9 * n) = (x_start_.size() == x.size() ? x_start_ : x).segment<9>(9 * e.map.nodes[n]);
+  }
+  const ContactResponse out =
+      contact_residual_tangent(e.map, e.where.normal, q, q0, e.history_slip, laws(e), rr, K);
+  if (r) *r = rr;
+  return out;
+}
+
+void ContactTerm::newton_begin(const Eigen::VectorXd& x) {
+  x_start_ = x;
+  penalties_ = committed_penalties_;  // a failed attempt must not leave its penalties behind
+  last_correction_ = std::numeric_limits<double>::infinity();
+}
+
+void ContactTerm::newton_iteration(const Eigen::VectorXd& x) {
+  if (last_correction_ > settings_.settle_fraction * smallest_radius_) regenerate(x);
+}
+
+void ContactTerm::newton_correction(const Eigen::VectorXd&, const Eigen::VectorXd& dx, double step) {
+  double largest = 0;
+  for (Eigen::Index i = 0; i < dx.size(); i += 9)
+    largest = std::max(largest, dx.segment<3>(i).norm());
+  last_correction_ = std::abs(step) * largest;
+}
+
+void ContactTerm::regenerate(const Eigen::VectorXd& x) {
+  std::vector<Element> fresh;
+  for (const DetectedContact& d : detect_contacts(model_, x, settings_.detection, sides_)) {
+    Element e{d,
+              contact_map(element_nodes(model_, d.a.element), d.a, element_nodes(model_, d.b.element), d.b)};
+    // Elastic slip from the nearest element of the last converged step on the same beam pair,
+    // turned into the new tangent plane with its length kept.
+    if (auto it = history_.find({d.beam_a, d.beam_b}); it != history_.end() && settings_.friction > 0) {
+      const History* best = nullptr;
+      for (const History& h : it->second)
+        if (std::abs(h.parameter - d.parameter_a) <= 0.75 * std::max(h.spacing, d.spacing) &&
+            (!best || std::abs(h.parameter - d.parameter_a) < std::abs(best->parameter - d.parameter_a)))
+          best = &h;
+      if (best) {
+        const Eigen::Vector3d t = best->elastic_slip - best->elastic_slip.dot(d.normal) * d.normal;
+        if (t.norm() > 0) e.history_slip = t * (best->elastic_slip.norm() / t.norm());
+      }
+    }
+    fresh.push_back(std::move(e));
+  }
+  elements_ = std::move(fresh);
+
+  // Penalty per beam pair: raise it where the largest penetration exceeds the allowed one, aiming at
+  // half of it (the force at equilibrium is set by the loads, not by k).
+  std::map<PairKey, std::pair<double, double>> worst;  // pair -> (penetration, force)
+  for (const Element& e : elements_) {
+    const ContactResponse c = evaluate(e, x, nullptr, nullptr);
+    auto& w = worst[std::minmax(e.where.beam_a, e.where.beam_b)];
+    if (-c.gap > w.first) w = {-c.gap, c.normal_force};
+  }
+  for (const auto& [key, w] : worst) {
+    const double allowed = allowed_penetration(key.first, key.second);
+    if (w.first > allowed && w.second > 0) {
+      const double g0 = settings_.regularization_fraction * allowed;
+      double& k = penalties_.try_emplace(key, default_penalty_).first->second;
+      k = std::max(k, std::min(100 * k, penalty_for_penetration(w.second, 0.5 * allowed, g0)));
+    }
+  }
+
+  std::uint64_t h = 1469598103934665603ull;
+  for (const Element& e : elements_)
+    for (int n : e.map.nodes)
+      h = (h ^ static_cast<std::uint64_t>(n)) * 1099511628211ull;
+  revision_ = h;
+}
+
+void ContactTerm::declare_coupling(CouplingGraph& graph) const {
+  for (const Element& e : elements_)
+    graph.add_clique(e.map.nodes);
+}
+
+void ContactTerm::assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, TangentScatter* K) const {
+  ContactVector re;
+  ContactMatrix Ke;
+  for (const Element& e : elements_) {
+    const ContactResponse c = evaluate(e, x, &re, K ? &Ke : nullptr);
+    if (c.normal_force <= 0) continue;
+    for (int n = 0; n < kContactNodes; ++n)
+      r.segment<9>(9 * e.map.nodes[n]) += re.segment<9>(9 * n);
+    if (K) K->add(e.map.nodes, Ke);
+  }
+}
+
+void ContactTerm::commit_step(const Eigen::VectorXd& x) {
+  committed_penalties_ = penalties_;
+  history_.clear();
+  if (settings_.friction <= 0) return;
+  for (const Element& e : elements_) {
+    const ContactResponse c = evaluate(e, x, nullptr, nullptr);
+    if (c.normal_force > 0)
+      history_[{e.where.beam_a, e.where.beam_b}].push_back(
+          {e.where.parameter_a, e.where.spacing, c.elastic_slip});
+  }
+}
+
+std::vector<ContactState> ContactTerm::states(const Eigen::VectorXd& x) const {
+  std::vector<ContactState> out;
+  for (const Element& e : elements_) {
+    ContactVector q;
+    for (int n = 0; n < kContactNodes; ++n)
+      q.segment<9>(9 * n) = x.segment<9>(9 * e.map.nodes[n]);
+    const ContactResponse c = evaluate(e, x, nullptr, nullptr);
+    // Midpoint of the particles: x_A = x_B − (x_B − x_A); x_B from B's weights alone.
+    Eigen::Vector3d xb = Eigen::Vector3d::Zero();
+    for (int n = 3; n < kContactNodes; ++n)
+      for (int k = 0; k < 3; ++k)
+        xb += e.map.weight(n, k) * q.segment<3>(9 * n + 3 * k);
+    const Eigen::Vector3d xa = xb - e.map.relative_position(q);
+    out.push_back({e.where.beam_a, e.where.beam_b, 0.5 * (xa + xb), e.where.normal, c.gap, c.normal_force,
+                   -c.friction_force, c.sliding});
+  }
+  return out;
+}
+
+}  // namespace heddle::full

@@ -1,0 +1,111 @@
+#pragma once
+/// \file contact_term.hpp
+/// Frictional contact between the beams of a model, as a solver Term.
+///
+/// At the Newton iterations of a solve the contact elements are regenerated from the current configuration
+/// (contact_detection.hpp), their elastic-slip history is transferred from the nearest element of the
+/// last converged step, and the penalty of each beam pair is raised when the pair's largest
+/// penetration exceeds `penetration_fraction` of the smaller radius. The history is committed when a
+/// load step converges.
+///
+/// Example:
+///   ContactTerm contact(model, {.friction = 0.1});
+///   contact.impose_side(yarn, heddle_rod, {0, 1, 0});   // the rod lies on +y of the yarn
+///   problem.add_term(contact);
+
+#include <Eigen/Core>
+#include <map>
+#include <vector>
+
+#include "full/contact/contact_detection.hpp"
+#include "full/model/beam_model.hpp"
+#include "full/solver/term.hpp"
+
+namespace heddle::full {
+
+struct ContactSettings {
+  double friction = 0;                     ///< Coulomb coefficient μ
+  double penetration_fraction = 0.05;      ///< largest penetration / smaller radius of the pair
+  double regularization_fraction = 0.25;   ///< g0 / allowed penetration
+  double tangential_stiffness_factor = 1;  ///< k_t / k
+  double initial_penalty = 0;              ///< k before adaptation [N/m]; 0: 1e-3 E_min R_min
+  /// Elements are regenerated at a Newton iteration only while the last correction moved some node
+  /// by more than this fraction of the smallest radius (and always at the first iteration of a solve):
+  /// then Newton converges quadratically on a settled set; the gaps are stale by O(δ²/R) only.
+  double settle_fraction = 1e-2;
+  DetectionSettings detection;
+};
+
+/// One contact element's state, for output and checks.
+struct ContactState {
+  int beam_a = 0, beam_b = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();           ///< midpoint of the two particles [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();         ///< from A to B
+  double gap = 0;                                            ///< [m]
+  double normal_force = 0;                                   ///< [N], on B along +n
+  Eigen::Vector3d friction_force = Eigen::Vector3d::Zero();  ///< on B [N]
+  bool sliding = false;
+};
+
+class ContactTerm final : public Term {
+ public:
+  ContactTerm(const BeamModel& model, ContactSettings settings);
+
+  /// Beam b lies on the `direction` side of beam a: a contact normal from a to b pointing against it
+  /// is flipped (starting configurations with an initial interpenetration, seed §5.3.1).
+  void impose_side(int beam_a, int beam_b, const Eigen::Vector3d& direction);
+  void clear_imposed_sides() { sides_.clear(); }
+
+  void declare_coupling(CouplingGraph& graph) const override;
+  void assemble(const Eigen::VectorXd& x, double load_factor, Eigen::VectorXd& r,
+                TangentScatter* K) const override;
+  bool symmetric() const override { return settings_.friction == 0; }
+  std::uint64_t coupling_revision() const override { return revision_; }
+  void newton_begin(const Eigen::VectorXd& x) override;
+  void newton_iteration(const Eigen::VectorXd& x) override;
+  void newton_correction(const Eigen::VectorXd& x, const Eigen::VectorXd& dx, double step) override;
+  void commit_step(const Eigen::VectorXd& x) override;
+
+  /// Regenerates the contact elements at x (also done at every Newton iteration).
+  void regenerate(const Eigen::VectorXd& x);
+  /// The state of every current contact element at x.
+  std::vector<ContactState> states(const Eigen::VectorXd& x) const;
+  std::size_t element_count() const { return elements_.size(); }
+  /// The penalty of the beam pair (a, b) [N/m].
+  double penalty(int beam_a, int beam_b) const;
+  /// The allowed penetration of the pair [m].
+  double allowed_penetration(int beam_a, int beam_b) const;
+
+ private:
+  struct Element {
+    DetectedContact where;
+    ContactMap map;
+    Eigen::Vector3d history_slip = Eigen::Vector3d::Zero();
+  };
+  struct History {
+    double parameter = 0;
+    double spacing = 0;
+    Eigen::Vector3d elastic_slip = Eigen::Vector3d::Zero();
+  };
+  using PairKey = std::pair<int, int>;
+
+  ContactLaws laws(const Element& e) const;
+  ContactResponse evaluate(const Element& e, const Eigen::VectorXd& x, ContactVector* r,
+                           ContactMatrix* K) const;
+  double min_radius(int a, int b) const;
+
+  const BeamModel& model_;
+  ContactSettings settings_;
+  ImposedSides sides_;
+  std::vector<Element> elements_;
+  std::map<PairKey, double> penalties_;              // per beam pair (a, b) as detected
+  std::map<PairKey, double> committed_penalties_;    // at the last converged step
+  std::map<PairKey, std::vector<History>> history_;  // elastic slip at the last converged step
+  Eigen::VectorXd x_start_;
+  std::uint64_t revision_ = 0;
+  double default_penalty_ = 0;
+  double smallest_radius_ = 0;
+  double last_correction_ = 0;  // largest node displacement of the last Newton correction [m]
+};
+
+}  // namespace heddle::full
