@@ -28,6 +28,7 @@ heddle_test_executable(heddle_full_tests
   full/test_broad_phase.cpp
   full/test_normal_law.cpp
   full/test_friction_law.cpp
+  full/test_contact_element.cpp
 )
 target_link_libraries(heddle_full_tests PRIVATE heddle::full)
 
@@ -47,3 +48,4 @@ add_test(NAME "cli: out-of-range argument exits 2" COMMAND ${CMAKE_COMMAND} -DCM
 add_test(NAME "cli: unknown command exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
          "-DARGS=frobnicate" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME "cli: verify all" COMMAND heddle verify all)
+add_test(NAME "cli: verify crossing --json" COMMAND heddle verify crossing --mu 0.21 --load 6.1 --json)

@@ -198,7 +198,7 @@ CapstanResult run_capstan(const CapstanSpec& spec) {
     p.add_term(beams), p.add_term(contact), p.add_term(load);
     supports(p, x, true, 0);
     NewtonSolver newton(p, {.max_iterations = 40});
-    res.tension = LoadPath(newton, {.initial_step = 0.25, .max_step = 0.5}).follow(x, 0, 1);
+    res.tension = LoadPath(newton, {.initial_step = 0.05, .max_step = 0.1}).follow(x, 0, 1);
     if (!res.tension.completed) return res;
   }
   // Stage 2: pull the other end along its leg until the whole yarn slides; the tension then stays

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "full/verify/beam_cases.hpp"
+#include "full/verify/contact_cases.hpp"
 #include "src/core/input_error.hpp"
 
 namespace heddle::cli {
@@ -24,6 +25,9 @@ using full::RollupSpec;
 constexpr double kCantileverTolDisp = 0.002;  // |error| in w/L and u/L
 constexpr double kCantileverTolRot = 0.005;   // |error| in tip rotation [rad]
 constexpr double kRollupTol = 0.005;          // tip distance from the exact tip / L
+constexpr double kCrossingForceTol = 1e-3;    // relative: Σ N against the load
+constexpr double kCrossingFrictionTol = 0.01; // relative: sliding friction against μ N
+constexpr double kCapstanTol = 0.02;          // relative: tension ratio against exp(μ θ)
 
 struct Check {
   std::string name;
@@ -128,6 +132,64 @@ int run_rollup(const RollupSpec& spec, bool as_json) {
   return all_pass(checks) ? kExitOk : kExitFailure;
 }
 
+std::vector<Check> crossing_checks(const full::CrossingResult& r) {
+  const std::string name = "crossing F=" + std::to_string(r.spec.load).substr(0, 4) + " mu=" + std::to_string(r.spec.friction).substr(0, 4);
+  const double nan = std::nan("");
+  const double muN = r.spec.friction * r.normal_at_end;
+  double stick_excess = 0;  // how far the friction force ever exceeds μ N (relative)
+  for (double f : r.friction_history) stick_excess = std::max(stick_excess, f / muN - 1);
+  return {{name, "normal_force_N", r.normal_force, r.spec.load,
+           r.completed ? (r.normal_force - r.spec.load) / r.spec.load : nan, kCrossingForceTol},
+          {name, "penetration_over_bound", r.max_penetration / r.allowed_penetration, 1.0,
+           r.completed ? std::max(0.0, r.max_penetration / r.allowed_penetration - 1) : nan, 0.0},
+          {name, "sliding_friction_N", r.sliding_friction, muN, r.completed ? (r.sliding_friction - muN) / muN : nan,
+           kCrossingFrictionTol},
+          {name, "friction_excess_over_muN", 1 + stick_excess, 1.0, r.completed ? std::max(0.0, stick_excess) : nan,
+           kCrossingFrictionTol}};
+}
+
+std::vector<Check> capstan_checks(const full::CapstanResult& r) {
+  const std::string name = "capstan mu=" + std::to_string(r.spec.friction).substr(0, 4) + " wrap=" +
+                           std::to_string(static_cast<int>(r.spec.wrap_deg)) + "deg";
+  return {{name, "tension_ratio", r.tension_ratio, r.reference,
+           r.completed ? (r.tension_ratio - r.reference) / r.reference : std::nan(""), kCapstanTol}};
+}
+
+int run_crossing(const full::CrossingSpec& spec, bool as_json) {
+  const full::CrossingResult r = full::run_crossing(spec);
+  const auto checks = crossing_checks(r);
+  if (as_json) {
+    json j = {{"case", "crossing"}, {"load_N", spec.load}, {"mu", spec.friction}, {"drag_m", spec.drag},
+              {"contact_force_N", r.normal_force}, {"max_penetration_m", r.max_penetration},
+              {"penetration_bound_m", r.allowed_penetration}, {"contact_elements", r.contact_elements},
+              {"friction_force_N", r.sliding_friction}, {"mu_times_normal_N", spec.friction * r.normal_at_end},
+              {"drag_history_m", r.drag_history}, {"friction_history_N", r.friction_history},
+              {"checks", checks_json(checks)}, {"pass", all_pass(checks)},
+              {"solver", {{"press", solver_json(r.press, r.seconds)}, {"drag", solver_json(r.pull, r.seconds)}}}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_table(checks);
+  }
+  return all_pass(checks) ? kExitOk : kExitFailure;
+}
+
+int run_capstan(const full::CapstanSpec& spec, bool as_json) {
+  const full::CapstanResult r = full::run_capstan(spec);
+  const auto checks = capstan_checks(r);
+  if (as_json) {
+    json j = {{"case", "capstan"}, {"mu", spec.friction}, {"wrap_deg", spec.wrap_deg},
+              {"tension_ratio", r.completed ? json(r.tension_ratio) : json(nullptr)}, {"reference", r.reference},
+              {"relative_error", std::isfinite(checks[0].error) ? json(checks[0].error) : json(nullptr)},
+              {"pass", all_pass(checks)},
+              {"solver", {{"tension", solver_json(r.tension, r.seconds)}, {"pull", solver_json(r.pull, r.seconds)}}}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_table(checks);
+    if (!r.completed) std::printf("capstan: the solve did not finish (see --json for where)\n");
+  }
+  return all_pass(checks) ? kExitOk : kExitFailure;
+}
+
 // Observed order of convergence of the largest cantilever error between N and 2N elements.
 Check convergence_check(double K) {
   double e[3];
@@ -158,6 +220,7 @@ int run_all(bool as_json) {
     const RollupSpec s{.fraction = F, .elements = 20};
     add(rollup_checks(full::run_rollup(s), rollup_name(s)));
   }
+  add(crossing_checks(full::run_crossing({})));
   const bool pass = all_pass(checks);
   if (as_json) {
     std::cout << json{{"checks", checks_json(checks)}, {"pass", pass}}.dump(2) << "\n";
@@ -194,6 +257,22 @@ void add_verify_command(CLI::App& app, int* status) {
   roll->add_option("--slenderness", rs->slenderness, "L / R")->check(CLI::Range(2.0, 1e6))->capture_default_str();
   roll->add_flag("--json", *rjson, "print JSON instead of a table");
   roll->callback([=] { *status = run_rollup(*rs, *rjson); });
+
+  auto* cross = verify->add_subcommand("crossing", "Two crossed rods pressed together, then dragged (friction)");
+  auto xs = std::make_shared<full::CrossingSpec>();
+  auto xjson = std::make_shared<bool>(false);
+  cross->add_option("--load", xs->load, "pressing force F [N]")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
+  cross->add_option("--mu", xs->friction, "friction coefficient")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cross->add_flag("--json", *xjson, "print JSON instead of a table");
+  cross->callback([=] { *status = run_crossing(*xs, *xjson); });
+
+  auto* cap = verify->add_subcommand("capstan", "Yarn over a fixed cylinder, held and pulled until it slides");
+  auto ps = std::make_shared<full::CapstanSpec>();
+  auto pjson = std::make_shared<bool>(false);
+  cap->add_option("--mu", ps->friction, "friction coefficient")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cap->add_option("--wrap-deg", ps->wrap_deg, "wrap angle [deg]")->check(CLI::Range(1.0, 720.0))->capture_default_str();
+  cap->add_flag("--json", *pjson, "print JSON instead of a table");
+  cap->callback([=] { *status = run_capstan(*ps, *pjson); });
 
   auto* all = verify->add_subcommand("all", "Every verification case in a table; exit 1 if any misses its target");
   auto ajson = std::make_shared<bool>(false);
