@@ -160,9 +160,16 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     // B's interval grows by one node each side so projections are not clipped at the zone's edge.
     const double q0 = std::max(0, z.b0 - 1), q1 = std::min(static_cast<int>(B.nodes.size()) - 1, z.b1 + 1);
     const double length = chain_length(A, x, z.a0, z.a1);
+    // Samples sit on a grid fixed to the material of A (spacing_fraction of the smaller radius,
+    // at most 4 per node interval of the reference mesh), not spread over the zone: when the zone
+    // grows or shrinks the other points keep their place, and the contact force per unit length does
+    // not jump with the number of points.
+    const double node_spacing =
+        chain_length(A, model.reference(), 0, static_cast<int>(A.nodes.size()) - 1) / (A.nodes.size() - 1);
     const double spacing = settings.spacing_fraction * std::min(Ra, Rb);
-    const int samples =
-        std::clamp(static_cast<int>(std::ceil(length / spacing)) + 1, 2, 4 * (z.a1 - z.a0) + 1);
+    const int per_node = std::clamp(static_cast<int>(std::ceil(node_spacing / spacing)), 1, 4);
+    const int first_sample = z.a0 * per_node, last_sample = z.a1 * per_node;
+    const int samples = last_sample - first_sample + 1;
     struct Sample {
       double pa, pb, dist;
     };
@@ -178,9 +185,10 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       double first = min_it->pa, last = min_it->pa;
       for (const Sample& s : run)
         if (s.dist <= min_it->dist + r_min) first = std::min(first, s.pa), last = std::max(last, s.pa);
-      const double per_node = length / (z.a1 - z.a0);
+      const double length_per_node = length / (z.a1 - z.a0);
       const double sin_phi = std::max(0.1, pa.tangent.cross(pb.tangent).norm());
-      const bool crossing = (last - first) * per_node < 4 * std::sqrt(2 * min_it->dist * r_min) / sin_phi;
+      const bool crossing =
+          (last - first) * length_per_node < 4 * std::sqrt(2 * min_it->dist * r_min) / sin_phi;
       std::vector<Sample> points = run;
       if (crossing) {
         Sample s = *min_it;  // refine to the closest pair of axis points by alternating projection
@@ -190,7 +198,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
         }
         points = {s};
       }
-      const double dp = double(z.a1 - z.a0) / (samples - 1);
+      const double dp = 1.0 / per_node;
       for (const Sample& s : points) {
         const AxisPoint a = axis_at(model, A, x, s.pa), b = axis_at(model, B, x, s.pb);
         Eigen::Vector3d d = b.r - a.r;
@@ -219,7 +227,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     };
     std::vector<Sample> run;
     for (int i = 0; i < samples; ++i) {
-      const double pa = z.a0 + (z.a1 - z.a0) * double(i) / (samples - 1);
+      const double pa = double(first_sample + i) / per_node;
       const Eigen::Vector3d ra = axis_at(model, A, x, pa).r;
       const double pb = project(model, B, x, ra, q0, q1);
       const double dist = (axis_at(model, B, x, pb).r - ra).norm();

@@ -1,29 +1,33 @@
 #include "full/solver/block_sparsity.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cassert>
+#include <limits>
 #include <stdexcept>
 
 namespace heddle::full {
 
 void CouplingGraph::add_clique(std::span<const int> nodes) {
   for (int i : nodes) {
-    if (i < 0 || i >= node_count_) throw std::out_of_range("CouplingGraph::add_clique: node index out of range");
-    for (int j : nodes) pairs_.emplace_back(j, i);
+    if (i < 0 || i >= node_count_)
+      throw std::out_of_range("CouplingGraph::add_clique: node index out of range");
+    for (int j : nodes)
+      pairs_.emplace_back(j, i);
   }
 }
 
 std::vector<std::pair<int, int>> CouplingGraph::sorted_pairs() const {
   std::vector<std::pair<int, int>> p = pairs_;
-  for (int i = 0; i < node_count_; ++i) p.emplace_back(i, i);  // keep every diagonal block
+  for (int i = 0; i < node_count_; ++i)
+    p.emplace_back(i, i);  // keep every diagonal block
   std::sort(p.begin(), p.end());
   p.erase(std::unique(p.begin(), p.end()), p.end());
   return p;
 }
 
 BlockSparsity::BlockSparsity(const CouplingGraph& graph) : neighbours_(graph.node_count()) {
-  for (const auto& [col, row] : graph.sorted_pairs()) neighbours_[col].push_back(row);
+  for (const auto& [col, row] : graph.sorted_pairs())
+    neighbours_[col].push_back(row);
   column_offset_.resize(neighbours_.size() + 1);
   std::int64_t offset = 0;
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the structure
@@ -32,7 +36,8 @@ BlockSparsity::BlockSparsity(const CouplingGraph& graph) : neighbours_(graph.nod
     column_offset_[j] = offset;
     offset += static_cast<std::int64_t>(kBlock * kBlock) * static_cast<std::int64_t>(neighbours_[j].size());
     mix(neighbours_[j].size());
-    for (int i : neighbours_[j]) mix(static_cast<std::uint64_t>(i));
+    for (int i : neighbours_[j])
+      mix(static_cast<std::uint64_t>(i));
   }
   column_offset_.back() = offset;
   fingerprint_ = h;
@@ -60,7 +65,8 @@ Eigen::SparseMatrix<double> BlockSparsity::make_matrix() const {
       std::int64_t k = column_offset_[j] + b * kBlock * static_cast<std::int64_t>(rows.size());
       outer[kBlock * j + b] = static_cast<int>(k);
       for (int i : rows)
-        for (int a = 0; a < kBlock; ++a) inner[k++] = kBlock * i + a;
+        for (int a = 0; a < kBlock; ++a)
+          inner[k++] = kBlock * i + a;
     }
   }
   outer[n] = static_cast<int>(nnz);

@@ -42,7 +42,7 @@ class CouplingGraph {
 };
 
 struct BlockRef {
-  std::int64_t base = -1;  ///< index of entry (9i, 9j) in the value array; -1 when absent
+  std::int64_t base = -1;   ///< index of entry (9i, 9j) in the value array; -1 when absent
   std::int64_t stride = 0;  ///< distance between consecutive columns of the block
 };
 
@@ -88,7 +88,8 @@ void TangentScatter::add_block(int i, int j, const Matrix& Ke, int row0, int col
   assert(ref.base >= 0 && "TangentScatter: block outside the pattern");
   for (int b = 0; b < kBlock; ++b) {
     double* column = values_ + ref.base + b * ref.stride;
-    for (int a = 0; a < kBlock; ++a) column[a] += Ke(row0 + a, col0 + b);
+    for (int a = 0; a < kBlock; ++a)
+      column[a] += Ke(row0 + a, col0 + b);
   }
 }
 
@@ -96,7 +97,8 @@ template <class Matrix>
 void TangentScatter::add(std::span<const int> nodes, const Matrix& Ke) {
   const int n = static_cast<int>(nodes.size());
   for (int q = 0; q < n; ++q)
-    for (int p = 0; p < n; ++p) add_block(nodes[p], nodes[q], Ke, kBlock * p, kBlock * q);
+    for (int p = 0; p < n; ++p)
+      add_block(nodes[p], nodes[q], Ke, kBlock * p, kBlock * q);
 }
 
 }  // namespace heddle::full

@@ -9,7 +9,9 @@ namespace heddle::full {
 namespace {
 using Matrix = Eigen::SparseMatrix<double>;
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 template <class Solver>
 void quiet(Solver& s) {
@@ -77,10 +79,18 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
   const auto t0 = Clock::now();
   Eigen::VectorXd y;
   switch (impl_->active) {
-    case Method::llt: y = impl_->llt.solve(b); break;
-    case Method::ldlt: y = impl_->ldlt.solve(b); break;
-    case Method::lu: y = impl_->lu.solve(b); break;
-    case Method::none: y = Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN()); break;
+    case Method::llt:
+      y = impl_->llt.solve(b);
+      break;
+    case Method::ldlt:
+      y = impl_->ldlt.solve(b);
+      break;
+    case Method::lu:
+      y = impl_->lu.solve(b);
+      break;
+    case Method::none:
+      y = Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+      break;
   }
   solve_seconds += seconds_since(t0);
   return y;
@@ -88,10 +98,14 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
 
 const char* SparseLinearSolver::method() const {
   switch (impl_->active) {
-    case Method::llt: return "CHOLMOD supernodal LLt";
-    case Method::ldlt: return "CHOLMOD simplicial LDLt";
-    case Method::lu: return "UMFPACK LU";
-    default: return "none";
+    case Method::llt:
+      return "CHOLMOD supernodal LLt";
+    case Method::ldlt:
+      return "CHOLMOD simplicial LDLt";
+    case Method::lu:
+      return "UMFPACK LU";
+    default:
+      return "none";
   }
 }
 

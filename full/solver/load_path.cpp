@@ -49,7 +49,8 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
     res.lambda = (direction * (to - target) <= 1e-14 * std::abs(span)) ? to : target;
     ++res.steps;
     if (on_step) on_step(res.lambda, nr, x);
-    if (nr.iterations <= settings_.easy_iterations) step = std::min(step * settings_.growth, settings_.max_step);
+    if (nr.iterations <= settings_.easy_iterations)
+      step = std::min(step * settings_.growth, settings_.max_step);
   }
   res.completed = true;
   return res;

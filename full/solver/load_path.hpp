@@ -26,14 +26,14 @@ struct StepSettings {
   double growth = 1.5;        ///< Δλ factor after an easy step
   int easy_iterations = 6;    ///< Newton iterations that count as easy
   bool extrapolate = false;   ///< secant predictor from the last two converged states (off: it stretches
-                             ///< slender beams along chords; measured worse for the cantilever)
+                              ///< slender beams along chords; measured worse for the cantilever)
 };
 
 struct PathResult {
   bool completed = false;
-  double lambda = 0;  ///< the last converged load factor
-  int steps = 0;      ///< converged steps
-  int iterations = 0; ///< Newton iterations, failed attempts included
+  double lambda = 0;   ///< the last converged load factor
+  int steps = 0;       ///< converged steps
+  int iterations = 0;  ///< Newton iterations, failed attempts included
   int cutbacks = 0;
   NewtonResult failure;  ///< the last failed attempt, when not completed
 };

@@ -1,7 +1,7 @@
 #include "full/solver/newton.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -9,15 +9,21 @@ namespace heddle::full {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 }  // namespace
 
 const char* to_string(NewtonStatus s) {
   switch (s) {
-    case NewtonStatus::converged: return "converged";
-    case NewtonStatus::max_iterations: return "not converged (iteration limit)";
-    case NewtonStatus::diverged: return "diverged";
-    case NewtonStatus::singular: return "singular tangent";
+    case NewtonStatus::converged:
+      return "converged";
+    case NewtonStatus::max_iterations:
+      return "not converged (iteration limit)";
+    case NewtonStatus::diverged:
+      return "diverged";
+    case NewtonStatus::singular:
+      return "singular tangent";
   }
   return "?";
 }
@@ -27,11 +33,13 @@ NewtonSolver::NewtonSolver(const StaticProblem& problem, NewtonSettings settings
 
 void NewtonSolver::ensure_pattern() {
   std::vector<std::uint64_t> revisions;
-  for (const Term* t : problem_.terms()) revisions.push_back(t->coupling_revision());
+  for (const Term* t : problem_.terms())
+    revisions.push_back(t->coupling_revision());
   if (pattern_ && revisions == revisions_) return;
   const auto t0 = Clock::now();
   CouplingGraph graph(problem_.dof_count() / kBlock);
-  for (const Term* t : problem_.terms()) t->declare_coupling(graph);
+  for (const Term* t : problem_.terms())
+    t->declare_coupling(graph);
   pattern_ = std::make_unique<BlockSparsity>(graph);
   K_ = pattern_->make_matrix();
   revisions_ = std::move(revisions);
@@ -42,14 +50,16 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
   const auto t0 = Clock::now();
   r.setZero(problem_.dof_count());
   if (!with_tangent) {
-    for (const Term* t : problem_.terms()) t->assemble(x, lambda, r, nullptr);
+    for (const Term* t : problem_.terms())
+      t->assemble(x, lambda, r, nullptr);
     timings_.assembly_seconds += seconds_since(t0);
     return;
   }
   ensure_pattern();
   std::fill(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), 0.0);
   TangentScatter scatter(*pattern_, K_);
-  for (const Term* t : problem_.terms()) t->assemble(x, lambda, r, &scatter);
+  for (const Term* t : problem_.terms())
+    t->assemble(x, lambda, r, &scatter);
 
   // Prescribed DOFs: identity rows and columns, scaled like the rest of the diagonal.
   double diag_sum = 0, roundoff2 = 0;
@@ -86,13 +96,15 @@ double NewtonSolver::free_norm(const Eigen::VectorXd& r) const {
 Eigen::VectorXd NewtonSolver::reactions(const Eigen::VectorXd& x, double lambda) const {
   const Eigen::VectorXd r = problem_.residual(x, lambda);
   Eigen::VectorXd out(problem_.prescribed().size());
-  for (std::size_t k = 0; k < problem_.prescribed().size(); ++k) out[k] = r[problem_.prescribed()[k].dof];
+  for (std::size_t k = 0; k < problem_.prescribed().size(); ++k)
+    out[k] = r[problem_.prescribed()[k].dof];
   return out;
 }
 
 NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   NewtonResult res;
-  for (Term* t : problem_.terms()) t->newton_begin(x);
+  for (Term* t : problem_.terms())
+    t->newton_begin(x);
   problem_.apply_prescribed(x, lambda);
   const bool symmetric = problem_.symmetric();
   const double L = problem_.length_scale();
@@ -104,20 +116,23 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   for (int iter = 0;; ++iter) {
     double norm = std::numeric_limits<double>::quiet_NaN();
     if (x.allFinite()) {
-      for (Term* t : problem_.terms()) t->newton_iteration(x);
+      for (Term* t : problem_.terms())
+        t->newton_iteration(x);
       assemble(x, lambda, r, true);
       norm = free_norm(r);
     }
     // A correction that made the residual explode (large rotations, contact onset) is halved and
     // retried from the previous iterate, up to line_search_steps times.
-    const bool exploded = !std::isfinite(norm) ||
-                          (prev_norm >= 0 && norm > settings_.line_search_growth * std::max(prev_norm, settings_.residual_floor));
+    const bool exploded =
+        !std::isfinite(norm) || (prev_norm >= 0 && norm > settings_.line_search_growth *
+                                                              std::max(prev_norm, settings_.residual_floor));
     if (exploded && halvings < settings_.line_search_steps && prev_norm >= 0) {
       ++halvings;
       alpha *= 0.5;
       x = x_prev + alpha * dx;
       last_increment = alpha * inc;
-      for (Term* t : problem_.terms()) t->newton_correction(x_prev, dx, alpha);
+      for (Term* t : problem_.terms())
+        t->newton_correction(x_prev, dx, alpha);
       continue;
     }
     res.residual_history.push_back(norm);
@@ -128,17 +143,19 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     }
     if (first_norm < 0) first_norm = norm;
     double reaction = 0;
-    for (const PrescribedDof& p : problem_.prescribed()) reaction += r[p.dof] * r[p.dof];
+    for (const PrescribedDof& p : problem_.prescribed())
+      reaction += r[p.dof] * r[p.dof];
     res.reference_force = std::max({res.reference_force, std::sqrt(reaction), first_norm});
-    const bool residual_ok =
-        norm <= settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
+    const bool residual_ok = norm <= settings_.residual_tolerance * res.reference_force +
+                                         settings_.residual_floor + roundoff_force_;
     // At the round-off floor the correction is noise (‖K⁻¹‖ times round-off), so only the residual counts.
     const bool at_roundoff = norm <= roundoff_force_ && res.iterations > 0;
     if (residual_ok && (last_increment <= settings_.increment_tolerance || at_roundoff)) {
       res.status = NewtonStatus::converged;
       return res;
     }
-    if (res.iterations > 0 && norm > settings_.divergence_factor * std::max(first_norm, settings_.residual_floor)) {
+    if (res.iterations > 0 &&
+        norm > settings_.divergence_factor * std::max(first_norm, settings_.residual_floor)) {
       res.status = NewtonStatus::diverged;
       return res;
     }
@@ -147,7 +164,8 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
       return res;
     }
 
-    for (const PrescribedDof& p : problem_.prescribed()) r[p.dof] = 0;
+    for (const PrescribedDof& p : problem_.prescribed())
+      r[p.dof] = 0;
     if (!linear_.factorize(K_, pattern_->fingerprint(), symmetric)) {
       res.status = NewtonStatus::singular;
       return res;
@@ -159,16 +177,28 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     }
     inc = 0;
     for (int i = 0; i < dx.size(); i += kBlock) {
-      for (int c = 0; c < 3; ++c) inc = std::max(inc, std::abs(dx[i + c]) / L);
-      for (int c = 3; c < kBlock; ++c) inc = std::max(inc, std::abs(dx[i + c]));
+      for (int c = 0; c < 3; ++c)
+        inc = std::max(inc, std::abs(dx[i + c]) / L);
+      for (int c = 3; c < kBlock; ++c)
+        inc = std::max(inc, std::abs(dx[i + c]));
     }
-    for (Term* t : problem_.terms()) t->newton_correction(x, dx, 1.0);
+    double pos = 0, dir = 0;
+    for (int i = 0; i < dx.size(); i += kBlock) {
+      pos = std::max(pos, dx.segment<3>(i).norm());
+      dir = std::max({dir, dx.segment<3>(i + 3).norm(), dx.segment<3>(i + 6).norm()});
+    }
+    alpha = 1;
+    if (settings_.max_position_correction > 0 && pos > settings_.max_position_correction)
+      alpha = std::min(alpha, settings_.max_position_correction / pos);
+    if (settings_.max_director_correction > 0 && dir > settings_.max_director_correction)
+      alpha = std::min(alpha, settings_.max_director_correction / dir);
+    for (Term* t : problem_.terms())
+      t->newton_correction(x, dx, alpha);
     x_prev = x;
     prev_norm = norm;
-    alpha = 1;
     halvings = 0;
-    x += dx;
-    last_increment = inc;
+    x += alpha * dx;
+    last_increment = alpha * inc;
     ++res.iterations;
   }
 }

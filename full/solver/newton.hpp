@@ -34,11 +34,16 @@ namespace heddle::full {
 
 struct NewtonSettings {
   int max_iterations = 30;
-  double residual_tolerance = 1e-9;    ///< relative to the force scale F_ref
-  double residual_floor = 1e-12;       ///< absolute [N]
-  double increment_tolerance = 1e-9;   ///< on ‖Δx‖∞, positions scaled by the length scale
-  double divergence_factor = 1e10;     ///< residual growth over the first one that counts as divergence
-  int line_search_steps = 6;           ///< halvings tried when a correction gives a non-finite residual
+  double residual_tolerance = 1e-9;   ///< relative to the force scale F_ref
+  double residual_floor = 1e-12;      ///< absolute [N]
+  double increment_tolerance = 1e-9;  ///< on ‖Δx‖∞, positions scaled by the length scale
+  double divergence_factor = 1e10;    ///< residual growth over the first one that counts as divergence
+  /// Largest node displacement [m] and director change a single correction may make; a larger
+  /// correction is scaled down (0: no cap). Contact problems set it to about the smallest radius, so
+  /// that one iterate cannot slide a yarn through many contact elements at once.
+  double max_position_correction = 0;
+  double max_director_correction = 0;
+  int line_search_steps = 6;  ///< halvings tried when a correction gives a non-finite residual
   /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving
   /// those steps was measured to cost 10x more iterations (docs/theory.md §5).
@@ -71,7 +76,8 @@ class NewtonSolver {
 
   /// Tells every term that a load step converged at x (friction history, penalties).
   void commit_step(const Eigen::VectorXd& x) {
-    for (Term* t : problem_.terms()) t->commit_step(x);
+    for (Term* t : problem_.terms())
+      t->commit_step(x);
   }
 
   /// Reactions at the prescribed DOFs, in the order of problem.prescribed(): the force the support

@@ -38,12 +38,14 @@ bool StaticProblem::symmetric() const {
 }
 
 void StaticProblem::apply_prescribed(Eigen::VectorXd& x, double lambda) const {
-  for (const PrescribedDof& p : prescribed_) x[p.dof] = p.value(lambda);
+  for (const PrescribedDof& p : prescribed_)
+    x[p.dof] = p.value(lambda);
 }
 
 Eigen::VectorXd StaticProblem::residual(const Eigen::VectorXd& x, double lambda) const {
   Eigen::VectorXd r = Eigen::VectorXd::Zero(dof_count_);
-  for (const Term* t : terms_) t->assemble(x, lambda, r, nullptr);
+  for (const Term* t : terms_)
+    t->assemble(x, lambda, r, nullptr);
   return r;
 }
 

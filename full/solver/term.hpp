@@ -9,7 +9,8 @@
 /// Example (a term that pulls node 3 with λ F in x):
 ///   struct Pull : Term {
 ///     void declare_coupling(CouplingGraph&) const override {}
-///     void assemble(const Eigen::VectorXd&, double lambda, Eigen::VectorXd& r, TangentScatter*) const override {
+///     void assemble(const Eigen::VectorXd&, double lambda, Eigen::VectorXd& r, TangentScatter*) const
+///     override {
 ///       r[9 * 3 + 0] -= lambda * F;
 ///     }
 ///   };
@@ -42,7 +43,8 @@ class Term {
   /// - commit_step: once a load step has converged at x (friction history, penalties).
   virtual void newton_begin(const Eigen::VectorXd& /*x*/) {}
   virtual void newton_iteration(const Eigen::VectorXd& /*x*/) {}
-  virtual void newton_correction(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/, double /*step*/) {}
+  virtual void newton_correction(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/,
+                                 double /*step*/) {}
   virtual void commit_step(const Eigen::VectorXd& /*x*/) {}
 };
 

@@ -37,7 +37,8 @@ StraightBeam straight_beam(int elements, double slenderness, double poisson) {
 }
 
 void clamp(StaticProblem& problem, const BeamModel& model, int node) {
-  for (int c = 0; c < kNodeDofs; ++c) problem.prescribe(BeamModel::dof(node, c), model.reference()[BeamModel::dof(node, c)]);
+  for (int c = 0; c < kNodeDofs; ++c)
+    problem.prescribe(BeamModel::dof(node, c), model.reference()[BeamModel::dof(node, c)]);
 }
 
 NewtonSettings verification_newton() {
@@ -83,7 +84,8 @@ CantileverResult run_cantilever(const CantileverSpec& spec) {
 }
 
 RollupResult run_rollup(const RollupSpec& spec) {
-  if (!(spec.fraction > 0) || spec.fraction > 1.5) throw std::invalid_argument("fraction F must be in (0, 1.5]");
+  if (!(spec.fraction > 0) || spec.fraction > 1.5)
+    throw std::invalid_argument("fraction F must be in (0, 1.5]");
   const auto t0 = std::chrono::steady_clock::now();
   RollupResult res;
   res.spec = spec;
@@ -107,7 +109,8 @@ RollupResult run_rollup(const RollupSpec& spec) {
   const Eigen::Vector3d r = x.segment<3>(BeamModel::dof(b.tip, 0));
   res.x_over_L = r.x() / kLength;
   res.y_over_L = r.y() / kLength;
-  res.tip_error_over_L = std::hypot(res.x_over_L - res.reference.x_over_L, res.y_over_L - res.reference.y_over_L);
+  res.tip_error_over_L =
+      std::hypot(res.x_over_L - res.reference.x_over_L, res.y_over_L - res.reference.y_over_L);
   res.seconds = elapsed(t0);
   return res;
 }

@@ -16,7 +16,7 @@
 namespace heddle::full {
 
 struct CantileverSpec {
-  double load = 1;           ///< K = P L² / (E I)
+  double load = 1;  ///< K = P L² / (E I)
   int elements = 20;
   double slenderness = 1000;  ///< L / R
   double poisson = 0.3;

@@ -118,9 +118,11 @@ CapstanResult run_capstan(const CapstanSpec& spec) {
   const double Rc = spec.cylinder_radius, r = spec.yarn_radius;
   const int rod =
       model.add_property("cylinder", SectionMoments::circle(Rc), {.young = 200e9, .poisson = 0.3});
+  // Low bending stiffness (EI/Rc² is 5e-5 of T_hold), full torsion stiffness: with a nearly free
+  // torsion mode a sliding line contact lets the sections roll and Newton diverges (docs/theory.md §6).
   const int tow =
       model.add_property("yarn", SectionMoments::circle(r),
-                         {.young = 10e9, .poisson = 0.3, .bending_factor = 1e-3, .torsion_factor = 1e-2});
+                         {.young = 10e9, .poisson = 0.3, .bending_factor = 1e-3, .torsion_factor = 1});
   const double pitch = 8 * r, height = pitch * theta / (2 * std::numbers::pi);
   const Beam cyl =
       model.add_straight_beam("cylinder", {0, 0, -4 * r}, {0, 0, height + 4 * r}, {1, 0, 0}, 2, rod);

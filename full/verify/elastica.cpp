@@ -34,8 +34,9 @@ double carlson_rd(double x, double y, double z) {
   const double A = (x + y + 3 * z) / 5, X = 1 - x / A, Y = 1 - y / A, Z = -(X + Y) / 3;
   const double E2 = X * Y - 6 * Z * Z, E3 = (3 * X * Y - 8 * Z * Z) * Z, E4 = 3 * (X * Y - Z * Z) * Z * Z,
                E5 = X * Y * Z * Z * Z;
-  return 3 * sum + fac * (1 - 3 * E2 / 14 + E3 / 6 + 9 * E2 * E2 / 88 - 3 * E4 / 22 - 9 * E2 * E3 / 52 + 3 * E5 / 26) /
-                       (A * std::sqrt(A));
+  return 3 * sum +
+         fac * (1 - 3 * E2 / 14 + E3 / 6 + 9 * E2 * E2 / 88 - 3 * E4 / 22 - 9 * E2 * E3 / 52 + 3 * E5 / 26) /
+             (A * std::sqrt(A));
 }
 
 // Incomplete integrals of the first and second kind, F(φ, k) and E(φ, k), 0 <= φ <= π/2.
