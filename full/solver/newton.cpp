@@ -76,6 +76,20 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
       }
   roundoff_force_ = kRoundoffFactor * std::numeric_limits<double>::epsilon() * std::sqrt(roundoff2);
   const double scale = diag_count > 0 && diag_sum > 0 ? diag_sum / diag_count : 1.0;
+  if (settings_.director_shift > 0) {
+    double director_sum = 0;
+    int director_count = 0;
+    for (int j = 0; j < K_.outerSize(); ++j)
+      if (j % kBlock >= 3 && !problem_.is_prescribed(j))
+        for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
+          if (it.row() == j) director_sum += std::abs(it.value()), ++director_count;
+    const double shift =
+        settings_.director_shift * (director_count > 0 ? director_sum / director_count : 0.0);
+    for (int j = 0; j < K_.outerSize(); ++j)
+      if (j % kBlock >= 3 && !problem_.is_prescribed(j))
+        for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
+          if (it.row() == j) it.valueRef() += shift;
+  }
   for (int j = 0; j < K_.outerSize(); ++j) {
     const bool column_fixed = problem_.is_prescribed(j);
     for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)

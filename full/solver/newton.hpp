@@ -43,6 +43,12 @@ struct NewtonSettings {
   /// that one iterate cannot slide a yarn through many contact elements at once.
   double max_position_correction = 0;
   double max_director_correction = 0;
+  /// Shift added to the director diagonal of the tangent in the linear solve only, relative to the
+  /// mean director diagonal (0: none). The residual is not changed, so a converged state is exact;
+  /// what changes is that nearly free director modes (a circular yarn rolling on a curved contact
+  /// line, measured smallest singular value 1e-13 of the largest) no longer turn round-off into
+  /// large corrections. A Levenberg-Marquardt damping restricted to the directors.
+  double director_shift = 0;
   int line_search_steps = 6;  ///< halvings tried when a correction gives a non-finite residual
   /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving

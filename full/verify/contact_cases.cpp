@@ -100,6 +100,12 @@ CrossingResult run_crossing(const CrossingSpec& spec) {
   return res;
 }
 
+// Levenberg-Marquardt shift on the director diagonal (newton.hpp): a circular yarn on a circular
+// contact line can roll its sections about the axis at almost no cost (measured smallest singular
+// value 1e-13 of the largest); without the shift Newton turns round-off in that mode into
+// divergence as soon as the yarn slides.
+constexpr double kDirectorShift = 1e-4;
+
 CapstanResult run_capstan(const CapstanSpec& spec) {
   if (spec.friction < 0 || !(spec.wrap_deg > 0) || spec.wrap_deg > 720 || !(spec.hold_tension > 0) ||
       !(spec.cylinder_radius > 10 * spec.yarn_radius) || !(spec.yarn_radius > 0))
@@ -111,6 +117,8 @@ CapstanResult run_capstan(const CapstanSpec& spec) {
   res.spec = spec;
   const double theta = spec.wrap_deg * std::numbers::pi / 180;
   res.reference = std::exp(spec.friction * theta);
+  res.thick_rope_reference =
+      std::exp(spec.friction * theta * spec.cylinder_radius / (spec.cylinder_radius + spec.yarn_radius));
 
   // Cylinder: a fixed beam along z. Yarn: a helix on it (pitch 8 yarn radii per turn, so the turns of
   // a 360° wrap do not touch), with a straight 15 mm leg at each end along the helix tangent.
@@ -186,7 +194,7 @@ CapstanResult run_capstan(const CapstanSpec& spec) {
     StaticProblem p(model.dof_count(), Rc);
     p.add_term(beams), p.add_term(contact);
     supports(p, x, false, 0);
-    NewtonSolver newton(p, {.max_iterations = 60});
+    NewtonSolver newton(p, {.max_iterations = 60, .director_shift = kDirectorShift});
     res.tension = LoadPath(newton, {.initial_step = 1}).follow(x, 0, 1);
     if (!res.tension.completed) return res;
     hold_reaction = reaction(newton, p, x, hold_dof);
@@ -199,7 +207,7 @@ CapstanResult run_capstan(const CapstanSpec& spec) {
     NodalLoadTerm load({{hold_dof, hold_force, hold_reaction}});
     p.add_term(beams), p.add_term(contact), p.add_term(load);
     supports(p, x, true, 0);
-    NewtonSolver newton(p, {.max_iterations = 40});
+    NewtonSolver newton(p, {.max_iterations = 40, .director_shift = kDirectorShift});
     res.tension = LoadPath(newton, {.initial_step = 0.05, .max_step = 0.1}).follow(x, 0, 1);
     if (!res.tension.completed) return res;
   }
@@ -213,7 +221,7 @@ CapstanResult run_capstan(const CapstanSpec& spec) {
     NodalLoadTerm load({{hold_dof, hold_force, hold_force}});
     p.add_term(beams), p.add_term(contact), p.add_term(load);
     supports(p, x, true, distance);
-    NewtonSolver newton(p, {.max_iterations = 40});
+    NewtonSolver newton(p, {.max_iterations = 40, .director_shift = kDirectorShift});
     res.pull = LoadPath(newton, {.initial_step = 0.05, .max_step = 0.1}).follow(x, 0, 1);
     if (!res.pull.completed) return res;
     Eigen::Vector3d f;

@@ -37,7 +37,7 @@ struct CapstanSpec {
   double friction = 0.3;           ///< μ
   double wrap_deg = 180;           ///< wrap angle θ [deg]
   double hold_tension = 1;         ///< T_hold [N]
-  double cylinder_radius = 25e-3;  ///< [m]
+  double cylinder_radius = 25e-3;  ///< [m]: 100 yarn radii (see thick_rope_reference)
   double yarn_radius = 0.25e-3;    ///< [m]
 };
 
@@ -46,7 +46,10 @@ struct CapstanResult {
   bool completed = false;
   double pull_tension = 0;   ///< pulling reaction at sliding [N]
   double tension_ratio = 0;  ///< pull / hold
-  double reference = 0;      ///< exp(μ θ)
+  double reference = 0;      ///< exp(μ θ), the thin-rope capstan
+  /// exp(μ θ R_c / (R_c + r)): friction at the yarn surface, tension on its axis, no bending moment
+  /// (moment balance about the cylinder axis); the FE follows it to ~0.1 %.
+  double thick_rope_reference = 0;
   int contact_elements = 0;
   double max_penetration_ratio = 0;  ///< largest penetration / yarn radius
   PathResult tension, pull;

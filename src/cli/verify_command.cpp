@@ -257,6 +257,7 @@ int run_all(bool as_json) {
     add(rollup_checks(full::run_rollup(s), rollup_name(s)));
   }
   add(crossing_checks(full::run_crossing({})));
+  add(capstan_checks(full::run_capstan({.friction = 0.23, .wrap_deg = 70})));
   const bool pass = all_pass(checks);
   if (as_json) {
     std::cout << json{{"checks", checks_json(checks)}, {"pass", pass}}.dump(2) << "\n";

@@ -1,17 +1,18 @@
 // The verification targets of the beam (full/verify/beam_cases.hpp), at loads not used to tune
 // anything: drawn from a fixed-seed generator over the issue's ranges.
 
-#include "full/verify/beam_cases.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+
+#include "full/verify/beam_cases.hpp"
 
 using namespace heddle::full;
 
 namespace {
 double max_error(const CantileverResult& r) {
-  return std::max({std::abs(r.fe.w_over_L - r.reference.w_over_L), std::abs(r.fe.u_over_L - r.reference.u_over_L),
+  return std::max({std::abs(r.fe.w_over_L - r.reference.w_over_L),
+                   std::abs(r.fe.u_over_L - r.reference.u_over_L),
                    std::abs(r.fe.rotation_rad - r.reference.rotation_rad)});
 }
 }  // namespace
@@ -30,7 +31,8 @@ TEST_CASE("cantilever meets its targets for K drawn in [0.5, 20]", "[full][verif
   }
 }
 
-TEST_CASE("cantilever error falls at second order when N doubles", "[full][verify][cantilever][convergence]") {
+TEST_CASE("cantilever error falls at second order when N doubles",
+          "[full][verify][cantilever][convergence]") {
   // Slenderness 1e4 so extensibility and shear (relative ~ (R/L)^2) stay far below the FE error.
   const double e10 = max_error(run_cantilever({.load = 7.3, .elements = 10, .slenderness = 1e4}));
   const double e20 = max_error(run_cantilever({.load = 7.3, .elements = 20, .slenderness = 1e4}));
@@ -40,7 +42,8 @@ TEST_CASE("cantilever error falls at second order when N doubles", "[full][verif
   CHECK(std::log2(e20 / e40) >= 1.8);
 }
 
-TEST_CASE("no shear or membrane locking: the error does not grow with slenderness", "[full][verify][locking]") {
+TEST_CASE("no shear or membrane locking: the error does not grow with slenderness",
+          "[full][verify][locking]") {
   double previous = 0;
   for (double slenderness : {100.0, 1000.0, 10000.0, 100000.0}) {
     const CantileverResult r = run_cantilever({.load = 4.1, .elements = 20, .slenderness = slenderness});

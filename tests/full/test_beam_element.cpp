@@ -1,11 +1,10 @@
 // Residual and tangent of the 3-node director beam element (full/beam/beam_element.hpp).
 
-#include "full/beam/beam_element.hpp"
-
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "full/beam/beam_element.hpp"
 #include "tests/full/random_state.hpp"
 
 using namespace heddle::full;
@@ -141,10 +140,11 @@ TEST_CASE("uniform stretch matches the Saint Venant-Kirchhoff closed form", "[fu
   ElementVector f;
   beam_element_residual_tangent(x, ref, D, f, nullptr);
   const double N = sec.area * lambda * E * E33;
-  CHECK(f[18] == Approx(N).epsilon(1e-12));   // end node pulled by +N
+  CHECK(f[18] == Approx(N).epsilon(1e-12));  // end node pulled by +N
   CHECK(f[0] == Approx(-N).epsilon(1e-12));
-  CHECK(std::abs(f[9]) <= 1e-9 * N);          // middle node in equilibrium
-  for (int n = 0; n < 3; ++n) CHECK(f.segment<6>(9 * n + 3).norm() <= 1e-9 * N);  // section free
+  CHECK(std::abs(f[9]) <= 1e-9 * N);  // middle node in equilibrium
+  for (int n = 0; n < 3; ++n)
+    CHECK(f.segment<6>(9 * n + 3).norm() <= 1e-9 * N);  // section free
 }
 
 TEST_CASE("bending and torsion stiffness follow their factors", "[full][beam_element][yarn]") {

@@ -1,10 +1,9 @@
 // Contact element (full/contact/contact_element.hpp): residual and tangent against central
 // differences in the regularized zone, the linear zone, stick and slip.
 
-#include "full/contact/contact_element.hpp"
-
 #include <catch2/catch.hpp>
 
+#include "full/contact/contact_element.hpp"
 #include "full/verify/contact_cases.hpp"
 #include "tests/full/random_state.hpp"
 
@@ -29,18 +28,20 @@ TEST_CASE("contact tangent matches central differences in every regime", "[full]
   const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   struct Regime {
     const char* name;
-    double overlap;   // initial penetration [m]
-    double drag;      // tangential motion of B since the step start [m]
+    double overlap;  // initial penetration [m]
+    double drag;     // tangential motion of B since the step start [m]
     double mu;
   };
   // g0 = 2e-6: quadratic zone below it, linear beyond; slip when k_t |u| > μ N.
-  for (const Regime rg : {Regime{"regularized, frictionless", 1e-6, 0, 0}, Regime{"linear, frictionless", 8e-6, 0, 0},
-                          Regime{"linear, stick", 8e-6, 1e-8, 0.3}, Regime{"linear, slip", 8e-6, 5e-6, 0.3},
-                          Regime{"regularized, slip", 1.5e-6, 5e-6, 0.3}}) {
+  for (const Regime rg :
+       {Regime{"regularized, frictionless", 1e-6, 0, 0}, Regime{"linear, frictionless", 8e-6, 0, 0},
+        Regime{"linear, stick", 8e-6, 1e-8, 0.3}, Regime{"linear, slip", 8e-6, 5e-6, 0.3},
+        Regime{"regularized, slip", 1.5e-6, 5e-6, 0.3}}) {
     const ContactLaws laws{1e5, 2e-6, rg.mu, 1e5};
     const ContactVector q_start = crossing_state(2 * R - rg.overlap);
     ContactVector q = q_start;
-    for (int k = 0; k < 3; ++k) q[27 + 9 * k] += rg.drag, q[27 + 9 * k + 1] += 0.3 * rg.drag;
+    for (int k = 0; k < 3; ++k)
+      q[27 + 9 * k] += rg.drag, q[27 + 9 * k + 1] += 0.3 * rg.drag;
     q += heddle::test::random_vector<kContactDofs>(kContactDofs, 1e-8);
     const Eigen::Vector3d hist(2e-7, -1e-7, 0);
     ContactVector r;
@@ -69,6 +70,18 @@ TEST_CASE("crossed rods carry the load and saturate at mu N", "[full][contact][v
   CHECK(r.max_penetration <= r.allowed_penetration);
   const double muN = 0.23 * r.normal_at_end;
   CHECK(r.sliding_friction == Approx(muN).epsilon(0.01));
-  for (double f : r.friction_history) CHECK(f <= muN * 1.01);
+  for (double f : r.friction_history)
+    CHECK(f <= muN * 1.01);
   CHECK(r.friction_history.front() < 0.9 * muN);  // sticking at the start of the drag
+}
+
+TEST_CASE("capstan: a yarn pulled over a cylinder slides at T_hold exp(mu theta)",
+          "[full][contact][verify][capstan]") {
+  // A short wrap keeps the test to seconds; docs/verification.md lists the full range.
+  const CapstanResult r = run_capstan({.friction = 0.23, .wrap_deg = 70});
+  REQUIRE(r.completed);
+  CHECK(r.tension_ratio == Approx(r.reference).epsilon(0.02));
+  // The finite yarn thickness: friction at the surface, tension on the axis.
+  CHECK(r.tension_ratio == Approx(r.thick_rope_reference).epsilon(0.005));
+  CHECK(r.max_penetration_ratio <= 0.05);
 }

@@ -1,9 +1,8 @@
 // Generalized strains of the director beam (full/beam/director_strain.hpp).
 
-#include "full/beam/director_strain.hpp"
-
 #include <catch2/catch.hpp>
 
+#include "full/beam/director_strain.hpp"
 #include "tests/full/random_state.hpp"
 
 using namespace heddle::full;
@@ -33,7 +32,8 @@ TEST_CASE("Hessian contraction matches differences of the Jacobian", "[full][dir
     vp[j] += h;
     vm[j] -= h;
     const PointValues col = (director_strain_jacobian(vp).transpose() * sigma -
-                             director_strain_jacobian(vm).transpose() * sigma) / (2 * h);
+                             director_strain_jacobian(vm).transpose() * sigma) /
+                            (2 * h);
     CHECK((H.col(j) - col).norm() <= 1e-8);
   }
   CHECK((H - H.transpose()).norm() == 0);

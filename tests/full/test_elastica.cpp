@@ -1,10 +1,10 @@
 // Closed-form references (full/verify/elastica.hpp): Mattiasson's published table and an
 // independent shooting integration of the elastica.
 
-#include "full/verify/elastica.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
+
+#include "full/verify/elastica.hpp"
 
 using namespace heddle::full;
 

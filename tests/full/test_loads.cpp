@@ -1,12 +1,11 @@
 // External loads (full/model/loads.hpp): the end moment's director forces and tangent.
 
-#include "full/model/loads.hpp"
-
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "full/beam/beam_element.hpp"
+#include "full/model/loads.hpp"
 #include "tests/full/random_state.hpp"
 
 using namespace heddle::full;

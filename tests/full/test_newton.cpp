@@ -1,13 +1,12 @@
 // Newton solver and load stepping (full/solver/newton.hpp, load_path.hpp).
 
-#include "full/solver/newton.hpp"
-
 #include <catch2/catch.hpp>
 
 #include "full/model/beam_model.hpp"
 #include "full/model/beam_term.hpp"
 #include "full/model/loads.hpp"
 #include "full/solver/load_path.hpp"
+#include "full/solver/newton.hpp"
 
 using namespace heddle::full;
 
@@ -23,7 +22,8 @@ struct Cantilever {
     EI = 70e9 * s.I1;
   }
   void clamp(StaticProblem& p) const {
-    for (int c = 0; c < 9; ++c) p.prescribe(c, model.reference()[c]);
+    for (int c = 0; c < 9; ++c)
+      p.prescribe(c, model.reference()[c]);
   }
 };
 }  // namespace

@@ -1,10 +1,10 @@
 // Section moments (full/beam/section.hpp) against numerical quadrature over the ellipse.
 
-#include "full/beam/section.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <stdexcept>
+
+#include "full/beam/section.hpp"
 
 using heddle::full::SectionMoments;
 

@@ -1,9 +1,9 @@
 // Section law (full/beam/section_law.hpp): positive definiteness, Poisson condensation, factors.
 
-#include "full/beam/section_law.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+
+#include "full/beam/section_law.hpp"
 
 using namespace heddle::full;
 
@@ -19,7 +19,8 @@ TEST_CASE("section stiffness is symmetric positive definite", "[full][section_la
   }
 }
 
-TEST_CASE("bending uses Young's modulus, not lambda + 2 mu (Poisson locking removed)", "[full][section_law]") {
+TEST_CASE("bending uses Young's modulus, not lambda + 2 mu (Poisson locking removed)",
+          "[full][section_law]") {
   const BeamMaterial m{.young = 2e9, .poisson = 0.3};
   const SectionMoments s = SectionMoments::circle(0.01);
   const SectionStiffness D = section_stiffness(m, s);
