@@ -29,6 +29,7 @@ heddle_test_executable(heddle_full_tests
   full/test_normal_law.cpp
   full/test_friction_law.cpp
   full/test_contact_element.cpp
+  full/test_contact_detection.cpp
 )
 target_link_libraries(heddle_full_tests PRIVATE heddle::full)
 

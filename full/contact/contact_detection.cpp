@@ -36,11 +36,11 @@ AxisPoint axis_at(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x
   return a;
 }
 
-// Closest point of beam b's axis to q over the chain parameters [p0, p1].
+// Closest point of beam b's axis to q over the chain parameters [p0, p1]: the polyline gives the
+// starting element, then Newton on each candidate element's quadratic axis with exact derivatives
+// (r_ξ, r_ξξ), ξ clamped to the element and to [p0, p1].
 double project(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, const Eigen::Vector3d& q,
                double p0, double p1) {
-  // Polyline first, then Newton on the quadratic axis (parameter derivative by central differences
-  // of the interpolant is exact enough: it is a polynomial of degree 2 per element).
   double best = p0, best_d = std::numeric_limits<double>::infinity();
   for (int k = static_cast<int>(std::floor(p0)); k < static_cast<int>(std::ceil(p1)); ++k) {
     const Eigen::Vector3d a = x.segment<3>(9 * beam.nodes[k]), b = x.segment<3>(9 * beam.nodes[k + 1]);
@@ -48,18 +48,33 @@ double project(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, c
     const double d = (a + t * (b - a) - q).squaredNorm();
     if (d < best_d) best_d = d, best = k + t;
   }
-  for (int it = 0; it < 4; ++it) {
-    const double h = 1e-4;
-    const Eigen::Vector3d r0 = axis_at(m, beam, x, best).r;
-    const Eigen::Vector3d rp = axis_at(m, beam, x, std::min(best + h, p1)).r;
-    const Eigen::Vector3d rm = axis_at(m, beam, x, std::max(best - h, p0)).r;
-    const Eigen::Vector3d dr = (rp - rm) / (std::min(best + h, p1) - std::max(best - h, p0));
-    const Eigen::Vector3d ddr = (rp - 2 * r0 + rm) / (h * h);
-    const double g = (r0 - q).dot(dr), H = dr.squaredNorm() + (r0 - q).dot(ddr);
-    if (!(H > 0)) break;
-    best = std::clamp(best - g / H, p0, p1);
+  const int n_el = static_cast<int>(beam.elements.size());
+  const int e0 = std::clamp(static_cast<int>(std::floor(best / 2)) - 1, 0, n_el - 1);
+  const int e1 = std::clamp(static_cast<int>(std::floor(best / 2)) + 1, 0, n_el - 1);
+  best_d = std::numeric_limits<double>::infinity();
+  double result = best;
+  for (int e = e0; e <= e1; ++e) {
+    const auto& nodes = m.elements()[beam.elements[e]].nodes;
+    const Eigen::Vector3d r0 = x.segment<3>(9 * nodes[0]), r1 = x.segment<3>(9 * nodes[1]),
+                          r2 = x.segment<3>(9 * nodes[2]);
+    const double lo = std::max(-1.0, p0 - 2 * e - 1), hi = std::min(1.0, p1 - 2 * e - 1);
+    if (lo > hi) continue;
+    double xi = std::clamp(best - 2 * e - 1, lo, hi);
+    Eigen::Vector3d r;
+    for (int it = 0; it < 12; ++it) {
+      r = 0.5 * xi * (xi - 1) * r0 + (1 - xi * xi) * r1 + 0.5 * xi * (xi + 1) * r2;
+      const Eigen::Vector3d rx = (xi - 0.5) * r0 - 2 * xi * r1 + (xi + 0.5) * r2;
+      const Eigen::Vector3d rxx = r0 - 2 * r1 + r2;
+      const double g = (r - q).dot(rx), H = rx.squaredNorm() + (r - q).dot(rxx);
+      const double next = std::clamp(H > 0 ? xi - g / H : (g > 0 ? lo : hi), lo, hi);
+      if (std::abs(next - xi) < 1e-14) break;
+      xi = next;
+    }
+    r = 0.5 * xi * (xi - 1) * r0 + (1 - xi * xi) * r1 + 0.5 * xi * (xi + 1) * r2;
+    const double d = (r - q).squaredNorm();
+    if (d < best_d) best_d = d, result = 2 * e + 1 + xi;
   }
-  return best;
+  return result;
 }
 
 // Boundary point of an elliptic section (semi-axes a along d1, b along d2) facing direction v.
@@ -179,16 +194,17 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
           std::min_element(run.begin(), run.end(), [](auto& p, auto& q) { return p.dist < q.dist; });
       const AxisPoint pa = axis_at(model, A, x, min_it->pa), pb = axis_at(model, B, x, min_it->pb);
       // A crossing has a V-shaped distance: within R_min of its minimum d over a length
-      // 2 sqrt(2 d R_min) / sin φ along A. A longer near-minimum stretch is a wrap or a parallel
+      // 2 sqrt(2 d R_min + R_min²) / sin φ along A. A longer near-minimum stretch is a wrap or a parallel
       // contact (a yarn along a ring, over a cylinder), which keeps every sample.
       const double r_min = std::min(Ra, Rb);
       double first = min_it->pa, last = min_it->pa;
       for (const Sample& s : run)
         if (s.dist <= min_it->dist + r_min) first = std::min(first, s.pa), last = std::max(last, s.pa);
       const double length_per_node = length / (z.a1 - z.a0);
-      const double sin_phi = std::max(0.1, pa.tangent.cross(pb.tangent).norm());
+      const double sin_phi = pa.tangent.cross(pb.tangent).norm();
       const bool crossing =
-          (last - first) * length_per_node < 4 * std::sqrt(2 * min_it->dist * r_min) / sin_phi;
+          sin_phi > 0.5 && (last - first) * length_per_node <
+                               2.5 * std::sqrt(2 * min_it->dist * r_min + r_min * r_min) / sin_phi;
       std::vector<Sample> points = run;
       if (crossing) {
         Sample s = *min_it;  // refine to the closest pair of axis points by alternating projection

@@ -10,9 +10,10 @@
 /// 3. The zone's sampled beam S (the one with the longer interval) is sampled at a fraction of the
 ///    smaller radius; each sample is projected on the other axis O. The mean of the two axis points is
 ///    the intermediate geometry; samples within R_S + R_O + margin are kept.
-/// 4. A run of kept samples whose distance has a clear interior minimum while the tangents cross at
-///    more than 30° is a crossing: one point, refined to the closest pair of axis points. Otherwise
-///    (a yarn along a ring, over a cylinder) every kept sample is a point.
+/// 4. A run of kept samples whose tangents cross at more than 30° and whose near-minimum stretch
+///    (distance within R_min of its minimum d) is shorter than 1.25 times that of two crossing
+///    cylinders, 2.5 √(2 d R_min + R_min²)/sin φ, is a crossing: one point, refined to the closest pair of
+///    axis points. Otherwise (a yarn along a ring, over a cylinder) every kept sample is a point.
 /// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
 ///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
 ///    side (starting configurations, seed §5.3.1). The particles are the section boundary points

@@ -19,23 +19,33 @@ int BeamModel::add_node(const Eigen::Vector3d& r, const Eigen::Vector3d& d1, con
 }
 
 Beam BeamModel::add_straight_beam(std::string name, const Eigen::Vector3d& start, const Eigen::Vector3d& end,
-                                   const Eigen::Vector3d& d1_hint, int elements, int property) {
+                                  const Eigen::Vector3d& d1_hint, int elements, int property) {
   if (elements < 1) throw std::invalid_argument("add_straight_beam: need at least one element");
   std::vector<Eigen::Vector3d> points(2 * elements + 1);
-  for (int k = 0; k <= 2 * elements; ++k) points[k] = start + (end - start) * (double(k) / (2 * elements));
-  return add_beam_through(std::move(name), points, std::vector<Eigen::Vector3d>(points.size(), d1_hint), property);
+  for (int k = 0; k <= 2 * elements; ++k)
+    points[k] = start + (end - start) * (double(k) / (2 * elements));
+  return add_beam_through(std::move(name), points, std::vector<Eigen::Vector3d>(points.size(), d1_hint),
+                          property);
 }
 
 Beam BeamModel::add_beam_through(std::string name, const std::vector<Eigen::Vector3d>& points,
-                                  const std::vector<Eigen::Vector3d>& d1_hints, int property) {
+                                 const std::vector<Eigen::Vector3d>& d1_hints, int property) {
   const int n = static_cast<int>(points.size());
-  if (n < 3 || n % 2 == 0) throw std::invalid_argument("add_beam_through: need an odd number (>= 3) of points");
-  if (d1_hints.size() != points.size()) throw std::invalid_argument("add_beam_through: one d1 hint per point");
+  if (n < 3 || n % 2 == 0)
+    throw std::invalid_argument("add_beam_through: need an odd number (>= 3) of points");
+  if (d1_hints.size() != points.size())
+    throw std::invalid_argument("add_beam_through: one d1 hint per point");
   if (property < 0 || property >= static_cast<int>(properties_.size()))
     throw std::invalid_argument("add_beam_through: unknown property");
   Beam beam{std::move(name), {}, {}, property};
   for (int k = 0; k < n; ++k) {
-    const Eigen::Vector3d t = (points[std::min(k + 1, n - 1)] - points[std::max(k - 1, 0)]).normalized();
+    // Tangent of the quadratic interpolant: one-sided second-order at the two ends (dN(∓1) of the
+    // end element), central in between; a chord at the ends would tilt a curved beam's directors.
+    const Eigen::Vector3d t =
+        (k == 0       ? Eigen::Vector3d(-1.5 * points[0] + 2 * points[1] - 0.5 * points[2])
+         : k == n - 1 ? Eigen::Vector3d(1.5 * points[n - 1] - 2 * points[n - 2] + 0.5 * points[n - 3])
+                      : Eigen::Vector3d(points[k + 1] - points[k - 1]))
+            .normalized();
     Eigen::Vector3d d1 = d1_hints[k] - d1_hints[k].dot(t) * t;
     if (d1.norm() < 1e-9) throw std::invalid_argument("add_beam_through: d1 hint parallel to the axis");
     d1.normalize();
@@ -57,7 +67,8 @@ Beam BeamModel::add_beam_through(std::string name, const std::vector<Eigen::Vect
 
 ElementVector BeamModel::gather(const BeamElement& e, const Eigen::VectorXd& x) const {
   ElementVector xe;
-  for (int k = 0; k < kElementNodes; ++k) xe.segment<kNodeDofs>(kNodeDofs * k) = x.segment<kNodeDofs>(kNodeDofs * e.nodes[k]);
+  for (int k = 0; k < kElementNodes; ++k)
+    xe.segment<kNodeDofs>(kNodeDofs * k) = x.segment<kNodeDofs>(kNodeDofs * e.nodes[k]);
   return xe;
 }
 

@@ -3,7 +3,8 @@
 namespace heddle::full {
 
 void BeamTerm::declare_coupling(CouplingGraph& graph) const {
-  for (const BeamElement& e : model_.elements()) graph.add_clique(e.nodes);
+  for (const BeamElement& e : model_.elements())
+    graph.add_clique(e.nodes);
 }
 
 void BeamTerm::assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, TangentScatter* K) const {
@@ -14,7 +15,8 @@ void BeamTerm::assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, Ta
     const BeamElement& e = model_.elements()[k];
     beam_element_residual_tangent(model_.gather(e, x), e.reference, model_.property_of(e).stiffness, f,
                                   K ? &Ke : nullptr, use_mip ? &iteration_stress_[k] : nullptr);
-    for (int n = 0; n < kElementNodes; ++n) r.segment<kNodeDofs>(kNodeDofs * e.nodes[n]) += f.segment<kNodeDofs>(kNodeDofs * n);
+    for (int n = 0; n < kElementNodes; ++n)
+      r.segment<kNodeDofs>(kNodeDofs * e.nodes[n]) += f.segment<kNodeDofs>(kNodeDofs * n);
     if (K) K->add(e.nodes, Ke);
   }
 }
@@ -34,8 +36,8 @@ void BeamTerm::newton_correction(const Eigen::VectorXd& x, const Eigen::VectorXd
   if (!mixed_ || iteration_stress_.size() != model_.elements().size()) return;
   for (std::size_t k = 0; k < model_.elements().size(); ++k) {
     const BeamElement& e = model_.elements()[k];
-    iteration_stress_[k] = beam_linearized_stresses(model_.gather(e, x), step * model_.gather(e, dx), e.reference,
-                                                    model_.property_of(e).stiffness);
+    iteration_stress_[k] = beam_linearized_stresses(model_.gather(e, x), step * model_.gather(e, dx),
+                                                    e.reference, model_.property_of(e).stiffness);
   }
 }
 

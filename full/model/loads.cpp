@@ -6,8 +6,10 @@
 
 namespace heddle::full {
 
-void NodalLoadTerm::assemble(const Eigen::VectorXd&, double load_factor, Eigen::VectorXd& r, TangentScatter*) const {
-  for (const NodalLoad& l : loads_) r[l.dof] -= l.value(load_factor);
+void NodalLoadTerm::assemble(const Eigen::VectorXd&, double load_factor, Eigen::VectorXd& r,
+                             TangentScatter*) const {
+  for (const NodalLoad& l : loads_)
+    r[l.dof] -= l.value(load_factor);
 }
 
 EndMomentTerm::EndMomentTerm(std::vector<EndMoment> moments, const Eigen::VectorXd& reference) {

@@ -1,0 +1,78 @@
+// Contact detection (full/contact/contact_detection.hpp, contact_term.hpp): a yarn lying along a
+// curved ring, and the imposed side of an initial interpenetration.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "full/contact/contact_detection.hpp"
+#include "full/contact/contact_term.hpp"
+
+using namespace heddle::full;
+
+TEST_CASE("a yarn lying along a curved ring gets contact points all along the arc",
+          "[full][contact_detection]") {
+  // Ring: an arc of radius 5 mm (wire radius 0.2 mm) over 120°; yarn: the concentric arc at the
+  // touching radius minus an overlap of 10 µm, radius 0.3 mm. Every point must sit on the arc with a
+  // radial normal and the same gap, -overlap.
+  const double rho = 5e-3, a = 0.2e-3, b = 0.3e-3, overlap = 1e-5, span = 2 * std::numbers::pi / 3;
+  BeamModel model;
+  const int wire = model.add_property("ring", SectionMoments::circle(a), {.young = 200e9, .poisson = 0.3});
+  const int tow = model.add_property("yarn", SectionMoments::circle(b), {.young = 10e9, .poisson = 0.3});
+  auto arc = [&](double radius, int n) {
+    std::vector<Eigen::Vector3d> p;
+    for (int k = 0; k <= 2 * n; ++k) {
+      const double t = span * k / (2 * n);
+      p.emplace_back(radius * std::cos(t), radius * std::sin(t), 0);
+    }
+    return p;
+  };
+  const auto ring = arc(rho, 12), yarn = arc(rho + a + b - overlap, 12);
+  model.add_beam_through("ring", ring, std::vector<Eigen::Vector3d>(ring.size(), Eigen::Vector3d::UnitZ()),
+                         wire);
+  model.add_beam_through("yarn", yarn, std::vector<Eigen::Vector3d>(yarn.size(), Eigen::Vector3d::UnitZ()),
+                         tow);
+  ContactTerm contact(model, {.detection = {}});
+  contact.regenerate(model.reference());
+  const auto states = contact.states(model.reference());
+  const double arc_length = span * rho;
+  CHECK(states.size() >= static_cast<std::size_t>(arc_length / (0.5 * a)) / 2);  // spread, not one point
+  double first = 1e9, last = -1e9;
+  for (const ContactState& c : states) {
+    const Eigen::Vector3d radial = Eigen::Vector3d(c.point.x(), c.point.y(), 0).normalized();
+    CHECK(std::abs(std::abs(c.normal.dot(radial)) - 1) < 1e-3);
+    // The quadratic interpolation of a 10° element of the arc is exact to ~1e-6 of the radius.
+    CHECK(c.gap == Approx(-overlap).margin(2e-7));
+    const double angle = std::atan2(c.point.y(), c.point.x());
+    first = std::min(first, angle), last = std::max(last, angle);
+  }
+  CHECK(last - first > 0.9 * span);
+}
+
+TEST_CASE("an imposed side orients the normal of an interpenetrating pair", "[full][contact_detection]") {
+  // Rod B crosses rod A with its axis 0.3 R below A's axis: detection alone would push B down; the
+  // imposed side (B above A, +z) flips the normal so that B is repelled upwards, a deep penetration.
+  const double R = 1e-3;
+  BeamModel model;
+  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
+  model.add_straight_beam("B", {0, -0.02, -0.3 * R}, {0, 0.02, -0.3 * R}, {0, 0, 1}, 4, p);
+  for (bool imposed : {false, true}) {
+    ContactTerm contact(model, {.detection = {}});
+    if (imposed) contact.impose_side(0, 1, {0, 0, 1});
+    contact.regenerate(model.reference());
+    const auto states = contact.states(model.reference());
+    REQUIRE(states.size() == 1);
+    const ContactState& c = states.front();
+    // The normal from A to B, whichever beam was sampled.
+    const double nz = (c.beam_a == 0 ? 1 : -1) * c.normal.z();
+    INFO("imposed " << imposed);
+    if (imposed) {
+      CHECK(nz == Approx(1).margin(1e-9));
+      CHECK(c.gap == Approx(-2.3 * R).margin(1e-9));  // B must travel 2.3 R up to clear A
+    } else {
+      CHECK(nz == Approx(-1).margin(1e-9));
+      CHECK(c.gap == Approx(-1.7 * R).margin(1e-9));  // pushed down: 1.7 R to clear
+    }
+  }
+}
