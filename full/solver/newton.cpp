@@ -196,16 +196,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
       for (int c = 3; c < kBlock; ++c)
         inc = std::max(inc, std::abs(dx[i + c]));
     }
-    double pos = 0, dir = 0;
-    for (int i = 0; i < dx.size(); i += kBlock) {
-      pos = std::max(pos, dx.segment<3>(i).norm());
-      dir = std::max({dir, dx.segment<3>(i + 3).norm(), dx.segment<3>(i + 6).norm()});
-    }
     alpha = 1;
-    if (settings_.max_position_correction > 0 && pos > settings_.max_position_correction)
-      alpha = std::min(alpha, settings_.max_position_correction / pos);
-    if (settings_.max_director_correction > 0 && dir > settings_.max_director_correction)
-      alpha = std::min(alpha, settings_.max_director_correction / dir);
     for (Term* t : problem_.terms())
       t->newton_correction(x, dx, alpha);
     x_prev = x;

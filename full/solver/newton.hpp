@@ -38,11 +38,6 @@ struct NewtonSettings {
   double residual_floor = 1e-12;      ///< absolute [N]
   double increment_tolerance = 1e-9;  ///< on ‖Δx‖∞, positions scaled by the length scale
   double divergence_factor = 1e10;    ///< residual growth over the first one that counts as divergence
-  /// Largest node displacement [m] and director change a single correction may make; a larger
-  /// correction is scaled down (0: no cap). Contact problems set it to about the smallest radius, so
-  /// that one iterate cannot slide a yarn through many contact elements at once.
-  double max_position_correction = 0;
-  double max_director_correction = 0;
   /// Shift added to the director diagonal of the tangent in the linear solve only, relative to the
   /// mean director diagonal (0: none). The residual is not changed, so a converged state is exact;
   /// what changes is that nearly free director modes (a circular yarn rolling on a curved contact
