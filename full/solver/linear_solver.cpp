@@ -4,14 +4,13 @@
 #include <Eigen/UmfPackSupport>
 #include <chrono>
 
+#include "src/core/stopwatch.hpp"
+
 namespace heddle::full {
 
 namespace {
 using Matrix = Eigen::SparseMatrix<double>;
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 template <class Solver>
 void quiet(Solver& s) {

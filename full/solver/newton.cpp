@@ -5,13 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "src/core/stopwatch.hpp"
+
 namespace heddle::full {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 }  // namespace
 
 const char* to_string(NewtonStatus s) {

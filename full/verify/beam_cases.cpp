@@ -9,6 +9,7 @@
 #include "full/model/beam_model.hpp"
 #include "full/model/beam_term.hpp"
 #include "full/model/loads.hpp"
+#include "src/core/stopwatch.hpp"
 
 namespace heddle::full {
 
@@ -48,10 +49,6 @@ NewtonSettings verification_newton() {
   return s;
 }
 
-double elapsed(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 CantileverResult run_cantilever(const CantileverSpec& spec) {
@@ -79,7 +76,7 @@ CantileverResult run_cantilever(const CantileverSpec& spec) {
   const Eigen::Vector3d r = x.segment<3>(BeamModel::dof(b.tip, 0));
   const Eigen::Vector3d d1 = x.segment<3>(BeamModel::dof(b.tip, 3));
   res.fe = {r.y() / kLength, (kLength - r.x()) / kLength, std::atan2(-d1.x(), d1.y())};
-  res.seconds = elapsed(t0);
+  res.seconds = heddle::seconds_since(t0);
   return res;
 }
 
@@ -111,7 +108,7 @@ RollupResult run_rollup(const RollupSpec& spec) {
   res.y_over_L = r.y() / kLength;
   res.tip_error_over_L =
       std::hypot(res.x_over_L - res.reference.x_over_L, res.y_over_L - res.reference.y_over_L);
-  res.seconds = elapsed(t0);
+  res.seconds = heddle::seconds_since(t0);
   return res;
 }
 

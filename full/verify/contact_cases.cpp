@@ -10,13 +10,11 @@
 #include "full/model/beam_model.hpp"
 #include "full/model/beam_term.hpp"
 #include "full/model/loads.hpp"
+#include "src/core/stopwatch.hpp"
 
 namespace heddle::full {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 void hold_node(StaticProblem& p, const Eigen::VectorXd& x, int node, int first = 0, int last = 9) {
   for (int c = first; c < last; ++c)
     p.prescribe(BeamModel::dof(node, c), x[BeamModel::dof(node, c)]);
