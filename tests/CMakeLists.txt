@@ -128,6 +128,9 @@ add_test(NAME "cli: simulate killed and resumed gives the same efforts"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:heddle>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-heddle.toml ${CMAKE_CURRENT_BINARY_DIR}/resume-after-kill)
 set_tests_properties("cli: simulate killed and resumed gives the same efforts" PROPERTIES TIMEOUT 600)
+add_test(NAME "cli: simulate --trace-newton logs every iterate and changes nothing"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/newton_trace.sh $<TARGET_FILE:heddle>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/case.toml ${CMAKE_CURRENT_BINARY_DIR}/newton-trace)
 add_test(NAME "cli: simulate without a case or --resume exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
          "-DARGS=simulate;--out;${CMAKE_CURRENT_BINARY_DIR}/simulate-nocase"
          -DNOT_CREATED=${CMAKE_CURRENT_BINARY_DIR}/simulate-nocase -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -139,6 +139,9 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     if (settings_.guide_bottoms) {
       p.prescribe(BeamModel::dof(bottom_node_[k], 0), h.top_start.x());
       p.prescribe(BeamModel::dof(bottom_node_[k], 1), h.top_start.y());
+      if (settings_.hold_bottom_directors)
+        for (int c = 3; c < 9; ++c)
+          p.prescribe(BeamModel::dof(bottom_node_[k], c), X[BeamModel::dof(bottom_node_[k], c)]);
     }
     const LayoutYarn& y = layout_.yarns[k];
     const Eigen::Vector3d f0 = st.yarn_ends_nominal ? y.fabric_nominal : y.fabric_start;
@@ -151,6 +154,9 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       p.prescribe(BeamModel::dof(fabric_node_[k], c), X[BeamModel::dof(fabric_node_[k], c)]);
     for (int c = 1; c < 3; ++c)
       p.prescribe(BeamModel::dof(letoff_node_[k], c), l0[c], l1[c]);
+    if (settings_.hold_letoff_directors)
+      for (int c = 3; c < 9; ++c)
+        p.prescribe(BeamModel::dof(letoff_node_[k], c), X[BeamModel::dof(letoff_node_[k], c)]);
   }
   std::vector<int> reaction_index(nh, -1);
   for (std::size_t i = 0; i < p.prescribed().size(); ++i)

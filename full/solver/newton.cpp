@@ -152,6 +152,12 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
       continue;
     }
     res.residual_history.push_back(norm);
+    if (settings_.trace && std::isfinite(norm)) {
+      Eigen::VectorXd free = r;
+      for (const PrescribedDof& p : problem_.prescribed())
+        free[p.dof] = 0;
+      settings_.trace(res.iterations, x, free);
+    }
     if (!std::isfinite(norm)) {
       x = x_prev;  // keep the last finite iterate
       res.status = NewtonStatus::diverged;

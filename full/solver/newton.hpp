@@ -21,6 +21,7 @@
 ///   if (res.status != NewtonStatus::converged) { /* restore x, cut the step */ }
 
 #include <Eigen/SparseCore>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -56,6 +57,9 @@ struct NewtonSettings {
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving
   /// those steps was measured to cost 10x more iterations (docs/theory.md §5).
   double line_search_growth = std::numeric_limits<double>::infinity();
+  /// Called at every finite iterate with its number (0 at a solve's start), x and the residual with
+  /// the prescribed entries zeroed (diagnostics: `heddle simulate --trace-newton`; empty: nothing).
+  std::function<void(int iteration, const Eigen::VectorXd& x, const Eigen::VectorXd& r)> trace = {};
 };
 
 enum class NewtonStatus { converged, max_iterations, diverged, singular };

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,12 +38,58 @@ struct SimulateOptions {
   std::string loom_card;
   std::string resume;  // folder of a run to continue
   bool quiet = false;
+  bool trace_newton = false;  // DIR/newton-trace.tsv
   int first_pick = 1, last_pick = -1;
   int checkpoint_every = 20;
   int vtu_every = 10;  // 0: no ParaView series
 };
 
 constexpr const char* kCheckpointName = "checkpoint.bin";
+
+/// `--trace-newton`: one line per Newton iterate, streamed (a log, like the progress on stderr):
+/// where the residual is largest and which node the last correction moved farthest. Solves are
+/// numbered from 1; iteration 0 is a solve's starting point. docs/simulate.md reads one.
+class NewtonTrace {
+ public:
+  void open(const std::filesystem::path& path, const full::BeamModel& model) {
+    file_.reset(std::fopen(path.c_str(), "w"));
+    if (!file_) throw std::runtime_error("cannot write " + path.string());
+    model_ = &model;
+    beam_of_node_.assign(model.node_count(), 0);
+    for (std::size_t b = 0; b < model.beams().size(); ++b)
+      for (int n : model.beams()[b].nodes)
+        beam_of_node_[n] = static_cast<int>(b);
+    std::fprintf(file_.get(),
+                 "solve\titeration\tresidual_N\tlargest_node_force_N\tat_beam\tat_x_mm\tat_z_mm\t"
+                 "correction_mm\tcorrection_beam\n");
+  }
+  void operator()(int iteration, const Eigen::VectorXd& x, const Eigen::VectorXd& r) {
+    if (!file_) return;
+    if (iteration == 0) ++solve_, previous_ = x;
+    int worst = 0, moved = 0;
+    double force = 0, move = 0;
+    for (int n = 0; n < model_->node_count(); ++n) {
+      const double f = r.segment<3>(9 * n).norm(), d = (x - previous_).segment<3>(9 * n).norm();
+      if (f > force) force = f, worst = n;
+      if (d > move) move = d, moved = n;
+    }
+    std::fprintf(file_.get(), "%d\t%d\t%.6e\t%.6e\t%s\t%.3f\t%.3f\t%.6f\t%s\n", solve_, iteration, r.norm(),
+                 force, name_of(worst), 1e3 * x[9 * worst], 1e3 * x[9 * worst + 2], 1e3 * move,
+                 iteration == 0 ? "-" : name_of(moved));
+    previous_ = x;
+  }
+
+ private:
+  const char* name_of(int node) const { return model_->beams()[beam_of_node_[node]].name.c_str(); }
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Closer> file_;
+  const full::BeamModel* model_ = nullptr;
+  std::vector<int> beam_of_node_;
+  Eigen::VectorXd previous_;
+  int solve_ = 0;
+};
 
 /// efforts.csv, summary.json and report.html (the page from the same data as `heddle report DIR`;
 /// none without a step), each atomically.
@@ -178,6 +226,8 @@ int run_simulate(const SimulateOptions& opt) {
 
   full::HarnessRunSettings settings;
   settings.first_pick = o.first_pick, settings.last_pick = o.last_pick;
+  NewtonTrace trace;
+  if (o.trace_newton) settings.newton.trace = std::ref(trace);
   full::HarnessSimulation sim(c, layout, settings);
   if (ck && ck->dofs != sim.model().dof_count())
     throw InputError(o.resume + "/" + kCheckpointName, 0, "--resume",
@@ -185,6 +235,7 @@ int run_simulate(const SimulateOptions& opt) {
                          std::to_string(sim.model().dof_count()));
   fs::create_directories(o.out_dir);
   const fs::path out(o.out_dir);
+  if (o.trace_newton) trace.open(out / "newton-trace.tsv", sim.model());
 
   std::vector<full::StepRecord> steps;
   if (ck) {
@@ -296,6 +347,9 @@ void add_simulate_command(CLI::App& app, int* status) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sim->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  sim->add_flag("--trace-newton", o->trace_newton,
+                "write DIR/newton-trace.tsv: every Newton iterate's residual, where it is largest, and "
+                "the largest correction (diagnosing a run that stops)");
   sim->callback([=] { *status = run_simulate(*o); });
 }
 
