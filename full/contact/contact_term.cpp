@@ -178,6 +178,19 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
   regeneration_seconds_ += seconds_since(t0);
 }
 
+double ContactTerm::step_limit(const Eigen::VectorXd&, const Eigen::VectorXd& dx) const {
+  double alpha = 1;
+  ContactVector dq;
+  for (const Element& e : elements_) {
+    for (int n = 0; n < kContactNodes; ++n)
+      dq.segment<9>(9 * n) = dx.segment<9>(9 * e.map.nodes[n]);
+    const double relative = e.map.relative_position(dq).norm();
+    const double allowed = min_radius(e.where.beam_a, e.where.beam_b);
+    if (relative > allowed) alpha = std::min(alpha, allowed / relative);
+  }
+  return alpha;
+}
+
 void ContactTerm::declare_coupling(CouplingGraph& graph) const {
   for (const Element& e : elements_)
     graph.add_clique(e.map.nodes);

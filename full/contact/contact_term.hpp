@@ -95,6 +95,8 @@ class ContactTerm final : public Term {
   void newton_iteration(const Eigen::VectorXd& x) override;
   void newton_correction(const Eigen::VectorXd& x, const Eigen::VectorXd& dx, double step) override;
   void commit_step(const Eigen::VectorXd& x) override;
+  /// No element's two particles move relative to each other by more than the pair's smaller radius.
+  double step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& dx) const override;
 
   /// Regenerates the contact elements at x (also done at every Newton iteration).
   void regenerate(const Eigen::VectorXd& x);

@@ -73,15 +73,13 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
   std::vector<int> owner = heddle_of_beam_;
   const double step_motion = settings_.max_motion_per_solve;
   cs.detection.margin = settings_.contact_margin > 0 ? settings_.contact_margin : 2 * step_motion;
-  // One correction may move a node by at most the smallest radius: no correction carries a yarn
-  // through a ring (0.25 mm against 0.75 mm of yarn and ring), and nothing moves beyond the search
-  // margin; a sub-step of max_motion_per_solve then takes a few capped iterations more.
-  if (settings_.newton.max_correction == 0) {
-    double r_min = std::numeric_limits<double>::infinity();
-    for (const LayoutBeam& lb : layout.beams)
-      r_min = std::min(r_min, lb.spec.radius);
-    settings_.newton.max_correction = r_min;
-  }
+  // One correction moves no node farther than max_motion_per_solve, half the search margin, so
+  // nothing moves past a part it has not been paired with; and the contact term keeps parts that
+  // are paired from moving relative to each other by more than their smaller radius (no yarn goes
+  // through a ring in one iterate). A heddle swinging with its yarn (the frictional drag against a
+  // lateral stiffness of about 10 N/m) is not held back: measured on cases/single-heddle, 4,284
+  // Newton iterations instead of 7,201 with the 0.25 mm absolute cap alone (docs/benchmarks.md).
+  if (settings_.newton.max_correction == 0) settings_.newton.max_correction = settings_.max_motion_per_solve;
   cs.detection.skip = [owner](int a, int b) { return owner[a] >= 0 && owner[a] == owner[b]; };
   contact_ = std::make_unique<ContactTerm>(model_, cs);
   for (const LayoutSide& s : layout.sides)

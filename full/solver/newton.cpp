@@ -213,6 +213,10 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
         largest = std::max(largest, dx.segment<3>(i).norm());
       if (largest > settings_.max_correction) alpha = settings_.max_correction / largest;
     }
+    // And no term's limit is exceeded (contact: parts in contact move relative to each other by at
+    // most the smaller radius, while a yarn and the heddle it rides on may swing together).
+    for (const Term* t : problem_.terms())
+      alpha = std::min(alpha, t->step_limit(x, dx));
     for (Term* t : problem_.terms())
       t->newton_correction(x, dx, alpha);
     x_prev = x;

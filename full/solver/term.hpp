@@ -46,6 +46,9 @@ class Term {
   virtual void newton_correction(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/,
                                  double /*step*/) {}
   virtual void commit_step(const Eigen::VectorXd& /*x*/) {}
+  /// The largest fraction of the correction dx at x that this term accepts (1: all of it). Contact
+  /// limits how far two parts in contact may move relative to each other in one iterate.
+  virtual double step_limit(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/) const { return 1; }
 };
 
 }  // namespace heddle::full

@@ -76,3 +76,29 @@ TEST_CASE("an imposed side orients the normal of an interpenetrating pair", "[fu
     }
   }
 }
+
+TEST_CASE("contact limits how far two touching parts move relative to each other in one correction",
+          "[full][contact_detection]") {
+  // Rod B rests on rod A (crossing at right angles, axes 2R apart). A correction that carries both
+  // together is accepted whole; one that drives B 4R into A is cut to the smaller radius R of
+  // relative motion; one that moves B along A's axis by 4R is cut the same way (the particles slide).
+  const double R = 1e-3;
+  BeamModel model;
+  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
+  model.add_straight_beam("B", {0, -0.02, 2 * R}, {0, 0.02, 2 * R}, {0, 0, 1}, 4, p);
+  ContactTerm contact(model, {.detection = {}});
+  contact.regenerate(model.reference());
+  REQUIRE(contact.element_count() == 1);
+  const Eigen::VectorXd& X = model.reference();
+  auto move = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(X.size());
+    for (int n = 0; n < model.node_count(); ++n)
+      dx.segment<3>(9 * n) = (n < static_cast<int>(model.beams()[0].nodes.size())) ? a : b;
+    return dx;
+  };
+  CHECK(contact.step_limit(X, move({0, 0, 5 * R}, {0, 0, 5 * R})) == Approx(1));
+  CHECK(contact.step_limit(X, move({0, 0, 0}, {0, 0, 0.5 * R})) == Approx(1));
+  CHECK(contact.step_limit(X, move({0, 0, 0}, {0, 0, -4 * R})) == Approx(0.25));
+  CHECK(contact.step_limit(X, move({4 * R, 0, 0}, {0, 0, 0})) == Approx(0.25));
+}
