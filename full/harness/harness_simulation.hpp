@@ -69,13 +69,12 @@ struct HarnessRunSettings {
   /// Hold the let-off end's directors (a creel that keeps the yarn from spinning about its axis).
   /// Free, the 0.85 m span behind the eyelets has a torsional stiffness of about 4e-7 N m/rad at the
   /// default torsion factor, the order of the frictional torques μ N r; on interlock-28's column 1
-  /// Newton turned that end by ±0.15 rad between iterates. Off: with it cases/single-heddle stops at
-  /// pick 1 (docs/harness-model.md, Status).
-  bool hold_letoff_directors = false;
+  /// Newton turned that end by ±0.15 rad between iterates (docs/harness-model.md, Status).
+  bool hold_letoff_directors = true;
   /// With guide_bottoms, also hold each bottom's directors (the guide stops the heddle spinning
-  /// about its axis, which only the cord's torsion resists). Halves the iterations per step on
-  /// single-heddle's first two picks, but that case then stops at pick 3: off (Status).
-  bool hold_bottom_directors = false;
+  /// about its axis, which only the cord's torsion resists). With both holds two-heddles takes 495
+  /// Newton iterations instead of 1,399 and single-heddle 3,263 instead of 4,284 (Status).
+  bool hold_bottom_directors = true;
   int first_pick = 1, last_pick = -1;  ///< 1-based range of picks to run (-1: to the end)
 };
 
