@@ -7,6 +7,11 @@
 namespace heddle::full {
 
 namespace {
+/// Within this many node intervals of a beam's end no side is applied to a contact point.
+constexpr double kEndZone = 0.5;
+}  // namespace
+
+namespace {
 
 struct AxisPoint {
   int element = 0;
@@ -250,7 +255,15 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
         }
         const auto key = std::minmax(z.beam_a, z.beam_b);
         bool flipped = false;
-        if (auto it = sides.find({key.first, key.second}); it != sides.end()) {
+        // Near a beam's end the closest point sits on the end and the normal turns round it as the
+        // other beam goes past (a yarn sliding from a heddle's rod onto the struts that leave its end):
+        // a side, imposed or remembered, would there be crossed without anything passing through.
+        const auto near_end = [](const Beam& beam, double p) {
+          return p <= kEndZone || p >= static_cast<double>(beam.nodes.size() - 1) - kEndZone;
+        };
+        if (near_end(A, s.pa) || near_end(B, s.pb)) {
+          // the normal of the closest points, as found
+        } else if (auto it = sides.find({key.first, key.second}); it != sides.end()) {
           const Eigen::Vector3d side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
           if (n.dot(side) < 0) n = -n, flipped = true;
         } else if (settings.side_of) {

@@ -16,8 +16,9 @@
 ///    axis points. Otherwise (a yarn along a ring, over a cylinder) every kept sample is a point.
 /// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
 ///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
-///    side (starting configurations, seed §5.3.1). The particles are the section boundary points
-///    facing each other along n.
+///    side (starting configurations, seed §5.3.1), and so does a remembered one; neither applies
+///    within half a node interval of a beam's end, where n turns round the end as the other beam
+///    goes past. The particles are the section boundary points facing each other along n.
 
 #include <Eigen/Core>
 #include <functional>

@@ -102,3 +102,33 @@ TEST_CASE("contact limits how far two touching parts move relative to each other
   CHECK(contact.step_limit(X, move({0, 0, 0}, {0, 0, -4 * R})) == Approx(0.25));
   CHECK(contact.step_limit(X, move({4 * R, 0, 0}, {0, 0, 0})) == Approx(0.25));
 }
+
+TEST_CASE("no side is imposed on a contact at a beam's end, where the normal turns round the end",
+          "[full][contact_detection]") {
+  // Rod B crosses just past the end of rod A and below it: the closest point on A is A's end, and
+  // the normal from it points down to B. An imposed side "B above A" flips the normal of a point
+  // along A (B then has to travel up through A), but not of the end point: there a yarn sliding off
+  // a rod's end onto what continues it goes round the end without passing through anything.
+  const double R = 1e-3;
+  for (double x_cross : {0.5 * R, -0.01}) {
+    BeamModel model;
+    const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+    model.add_straight_beam("A", {-0.02, 0, 0}, {0, 0, 0}, {0, 0, 1}, 4, p);
+    model.add_straight_beam("B", {x_cross, -0.02, -2 * R}, {x_cross, 0.02, -2 * R}, {0, 0, 1}, 4, p);
+    ContactTerm contact(model, {.detection = {}});
+    contact.impose_side(0, 1, {0, 0, 1});
+    contact.regenerate(model.reference());
+    const auto states = contact.states(model.reference());
+    REQUIRE(states.size() == 1);
+    const ContactState& c = states.front();
+    const double nz = (c.beam_a == 0 ? 1 : -1) * c.normal.z();
+    INFO("B crosses at x = " << x_cross);
+    if (x_cross > 0) {  // past A's end: the distance from the end, along the normal found
+      CHECK(nz < 0);
+      CHECK(c.gap == Approx((std::sqrt(0.25 + 4) - 2) * R).margin(1e-9));
+    } else {  // along A: flipped onto the imposed side, B 2R below A's axis must travel 4R up
+      CHECK(nz == Approx(1).margin(1e-9));
+      CHECK(c.gap == Approx(-4 * R).margin(1e-9));
+    }
+  }
+}
