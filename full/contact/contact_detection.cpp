@@ -7,11 +7,16 @@
 namespace heddle::full {
 
 namespace {
-/// Within this many node intervals of a beam's end no side is applied to a contact point.
-constexpr double kEndZone = 0.5;
-}  // namespace
 
-namespace {
+/// Within this many node intervals of a beam's end no side is applied to a contact point: there the
+/// closest point sits on the end and the normal turns round it as the other beam goes past (a yarn
+/// sliding from a heddle's rod onto the struts that leave its end), so a side, imposed or
+/// remembered, would be crossed without anything passing through.
+constexpr double kEndZone = 0.5;
+
+bool near_end(const Beam& beam, double p) {
+  return p <= kEndZone || p >= static_cast<double>(beam.nodes.size() - 1) - kEndZone;
+}
 
 struct AxisPoint {
   int element = 0;
@@ -253,21 +258,15 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
           if (n.norm() < 1e-6) n = a.tangent.unitOrthogonal();
           n.normalize();
         }
-        const auto key = std::minmax(z.beam_a, z.beam_b);
         bool flipped = false;
-        // Near a beam's end the closest point sits on the end and the normal turns round it as the
-        // other beam goes past (a yarn sliding from a heddle's rod onto the struts that leave its end):
-        // a side, imposed or remembered, would there be crossed without anything passing through.
-        const auto near_end = [](const Beam& beam, double p) {
-          return p <= kEndZone || p >= static_cast<double>(beam.nodes.size() - 1) - kEndZone;
-        };
-        if (near_end(A, s.pa) || near_end(B, s.pb)) {
-          // the normal of the closest points, as found
-        } else if (auto it = sides.find({key.first, key.second}); it != sides.end()) {
-          const Eigen::Vector3d side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
+        if (!near_end(A, s.pa) && !near_end(B, s.pb)) {
+          Eigen::Vector3d side = Eigen::Vector3d::Zero();  // along which B lies from A; zero: unknown
+          const auto key = std::minmax(z.beam_a, z.beam_b);
+          if (auto it = sides.find({key.first, key.second}); it != sides.end())
+            side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
+          else if (settings.side_of)
+            side = settings.side_of(z.beam_a, z.beam_b, s.pa, s.pb);
           if (n.dot(side) < 0) n = -n, flipped = true;
-        } else if (settings.side_of) {
-          if (n.dot(settings.side_of(z.beam_a, z.beam_b, s.pa, s.pb)) < 0) n = -n, flipped = true;
         }
         out.push_back({z.beam_a,
                        z.beam_b,

@@ -93,8 +93,9 @@ TEST_CASE("contact limits how far two touching parts move relative to each other
   const Eigen::VectorXd& X = model.reference();
   auto move = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     Eigen::VectorXd dx = Eigen::VectorXd::Zero(X.size());
-    for (int n = 0; n < model.node_count(); ++n)
-      dx.segment<3>(9 * n) = (n < static_cast<int>(model.beams()[0].nodes.size())) ? a : b;
+    for (int beam = 0; beam < 2; ++beam)
+      for (int n : model.beams()[beam].nodes)
+        dx.segment<3>(9 * n) = beam == 0 ? a : b;
     return dx;
   };
   CHECK(contact.step_limit(X, move({0, 0, 5 * R}, {0, 0, 5 * R})) == Approx(1));
