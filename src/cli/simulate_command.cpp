@@ -241,6 +241,9 @@ int run_simulate(const SimulateOptions& opt) {
   if (ck) {
     steps = ck->records;
     sim.resume_from(ck->state);
+    // A kill during an atomic write leaves its temporary behind (the result itself is intact).
+    remove_stale_temporaries(out);
+    remove_stale_temporaries(out / "vtu");
   }
   const int planned = sim.planned_steps();
   const int first_step = steps.empty() ? 0 : steps.back().step;

@@ -14,4 +14,8 @@ namespace heddle {
 /// Throws std::runtime_error (naming the path) when the file cannot be written.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
+/// Removes the temporaries (`NAME.tmp.<pid>`) that a killed process left in `dir` (not recursive):
+/// those whose process no longer exists. Returns how many were removed; a missing dir is none.
+int remove_stale_temporaries(const std::filesystem::path& dir);
+
 }  // namespace heddle
