@@ -236,7 +236,10 @@ ContactResponse contact_residual_tangent(const ContactMap& map, const Eigen::Vec
   const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - n * n.transpose();
   const Eigen::Vector3d slip = P * (d - map.relative_position(q_start));
   const FrictionLawValue f =
-      regularized_coulomb(history_slip + slip, normal.force, laws.friction, laws.tangential_stiffness);
+      laws.slip_length > 0
+          ? regularized_coulomb_slip_length(history_slip + slip, normal.force, laws.friction,
+                                            laws.slip_length)
+          : regularized_coulomb(history_slip + slip, normal.force, laws.friction, laws.tangential_stiffness);
   out.friction_force = f.force;
   out.elastic_slip = f.elastic_slip;
   out.sliding = f.sliding;

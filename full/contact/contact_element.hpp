@@ -79,6 +79,7 @@ struct ContactLaws {
   double regularization = 0;        ///< g0 [m]
   double friction = 0;              ///< μ
   double tangential_stiffness = 0;  ///< k_t [N/m]
+  double slip_length = 0;           ///< stick zone [m]; > 0: used instead of k_t (friction_law.hpp)
 };
 
 struct ContactResponse {

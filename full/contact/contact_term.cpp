@@ -51,7 +51,8 @@ double ContactTerm::penalty(int a, int b) const {
 ContactLaws ContactTerm::laws(const Element& e) const {
   const double k = penalty(e.where.beam_a, e.where.beam_b);
   return {k, settings_.regularization_fraction * allowed_penetration(e.where.beam_a, e.where.beam_b),
-          settings_.friction, settings_.tangential_stiffness_factor * k};
+          settings_.friction, settings_.tangential_stiffness_factor * k,
+          settings_.slip_length_fraction * min_radius(e.where.beam_a, e.where.beam_b)};
 }
 
 ContactResponse ContactTerm::evaluate(const Element& e, const Eigen::VectorXd& x, ContactVector* r,

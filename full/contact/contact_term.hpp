@@ -27,8 +27,10 @@ struct ContactSettings {
   double friction = 0;                     ///< Coulomb coefficient μ
   double penetration_fraction = 0.05;      ///< largest penetration / smaller radius of the pair
   double regularization_fraction = 0.25;   ///< g0 / allowed penetration
-  double tangential_stiffness_factor = 1;  ///< k_t / k
-  double initial_penalty = 0;              ///< k before adaptation [N/m]; 0: 1e-3 E_min R_min
+  double tangential_stiffness_factor = 1;  ///< k_t / k (when slip_length_fraction is 0)
+  /// Stick zone of friction as a fraction of the pair's smaller radius (0: k_t from the factor above).
+  double slip_length_fraction = 0;
+  double initial_penalty = 0;  ///< k before adaptation [N/m]; 0: 1e-3 E_min R_min
   /// Elements are regenerated at a Newton iteration only while the last correction moved some node
   /// by more than this fraction of the smallest radius (and always at the first iteration of a solve):
   /// then Newton converges quadratically on a settled set; the gaps are stale by O(δ²/R) only.

@@ -51,4 +51,24 @@ FrictionLawValue regularized_coulomb(const Eigen::Vector3d& trial_elastic_slip, 
   return v;
 }
 
+FrictionLawValue regularized_coulomb_slip_length(const Eigen::Vector3d& trial_elastic_slip,
+                                                 double normal_force, double mu, double slip_length) {
+  require(std::isfinite(slip_length) && slip_length > 0, "slip_length must be finite and > 0");
+  require(std::isfinite(mu) && mu >= 0, "mu must be finite and >= 0");
+  require(std::isfinite(normal_force) && normal_force >= 0, "normal_force must be finite and >= 0");
+  const double capacity = mu * normal_force;
+  if (capacity > 0 && trial_elastic_slip.allFinite() && trial_elastic_slip.norm() <= slip_length) {
+    FrictionLawValue v;  // stick: T = (μ N / s) u
+    v.force = (capacity / slip_length) * trial_elastic_slip;
+    v.dforce_dslip = (capacity / slip_length) * Eigen::Matrix3d::Identity();
+    v.dforce_dnormal = (mu / slip_length) * trial_elastic_slip;
+    v.elastic_slip = trial_elastic_slip;
+    v.sliding = false;
+    return v;
+  }
+  // Slip (or zero capacity): the stiffness form with kt = μ N / s gives u_e = s û.
+  const double kt = capacity > 0 ? capacity / slip_length : 1.0;
+  return regularized_coulomb(trial_elastic_slip, normal_force, mu, kt);
+}
+
 }  // namespace heddle::full

@@ -45,4 +45,13 @@ struct FrictionLawValue {
 FrictionLawValue regularized_coulomb(const Eigen::Vector3d& trial_elastic_slip, double normal_force,
                                      double mu, double tangential_stiffness);
 
+/// The same law with the stick zone given as a length s [m] instead of a stiffness: kt = μ N / s,
+/// so that a point sticks while |u| <= s whatever N is. In stick T = μ N u / s, ∂T/∂u = (μ N / s) I
+/// and ∂T/∂N = μ u / s; the slip branch is the one above, with u_e = s û. The curvature of the
+/// slip direction, μ N / |u|, is then at most μ N / s: with kt tied to the normal penalty the stick
+/// zone is μ N / k, nanometres at the harness's loads, and Newton cycles on every turn of a slip.
+/// Throws std::invalid_argument for non-finite inputs, μ < 0, s <= 0 or N < 0.
+FrictionLawValue regularized_coulomb_slip_length(const Eigen::Vector3d& trial_elastic_slip,
+                                                 double normal_force, double mu, double slip_length);
+
 }  // namespace heddle::full

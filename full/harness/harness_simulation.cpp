@@ -65,6 +65,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
   ContactSettings cs{.friction = c.shed.friction,
                      .penetration_fraction = c.shed.penetration_fraction,
                      .regularization_fraction = settings.regularization_fraction,
+                     .slip_length_fraction = settings.friction_slip_fraction,
                      .initial_penalty = settings.initial_penalty,
                      .max_regenerations = settings.max_regenerations,
                      .adapt_at_solve_start_only = true,

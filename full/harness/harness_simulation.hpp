@@ -62,6 +62,11 @@ struct HarnessRunSettings {
   double regularization_fraction = 0.25;
   /// Penalty before adaptation [N/m] (0: the contact term's default, 1e-3 E_min R_min).
   double initial_penalty = 0;
+  /// Friction's stick zone as a fraction of the pair's smaller radius (12.5 μm for the 0.25 mm
+  /// steel wires): a contact point slides once it has slipped that far. With the tangential
+  /// stiffness tied to the normal penalty instead (0 here), the stick zone was μ N / k, nanometres,
+  /// and Newton turned round every change of slip direction (docs/harness-model.md, Status).
+  double friction_slip_fraction = 0.05;
   /// Hold each heddle bottom in x and y at its hole (a lower guide board, as looms have under the
   /// harness); the spring still pulls it down. Without it a heddle is a pendulum whose sideways
   /// stiffness (spring force / length, a few N/m) Newton overshoots into the yarns.

@@ -2,12 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
 #include "src/core/input_error.hpp"
 
 namespace heddle {
+
+namespace {
+/// Distance from p to the polyline through `points` [m].
+double distance_to_polyline(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector3d a = points[i], ab = points[i + 1] - a;
+    const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  if (points.size() == 1) best = (points[0] - p).norm();
+  return best;
+}
+}  // namespace
 
 const char* to_string(PartKind k) {
   switch (k) {
@@ -230,11 +245,11 @@ HarnessLayout build_layout(const HarnessCase& c) {
     ly.letoff_start = Vector3d(L, yarn_y[k], letoff_z(c, as.layer));
     ly.fabric_nominal = Vector3d(0, column_y(c, as.column), fabric_z(c, as.layer));
     ly.letoff_nominal = Vector3d(L, column_y(c, as.column), letoff_z(c, as.layer));
-    ly.beam = add_beam(
-        h, "yarn " + std::to_string(k + 1), PartKind::yarn, -1, k, c.yarn.section,
-        yarn_points(c.yarn, near_element_size(c), ly.fabric_start, ly.letoff_start, x_lo - near_margin,
-                    x_hi + near_margin, hole.x, 4 * (b + c.yarn.section.radius)),
-        ez);
+    ly.beam =
+        add_beam(h, "yarn " + std::to_string(k + 1), PartKind::yarn, -1, k, c.yarn.section,
+                 yarn_points(c.yarn, near_element_size(c), ly.fabric_start, ly.letoff_start,
+                             x_lo - near_margin, x_hi + near_margin, hole.x, 4 * (b + c.yarn.section.radius)),
+                 ez);
     h.yarns.push_back(ly);
   }
 
@@ -266,8 +281,16 @@ HarnessLayout build_layout(const HarnessCase& c) {
       if (std::abs(dy) < 1e-12) side = column_y(c, c.heddles[j].column) - hk.eyelet_start.y();
       if (std::abs(side) < 1e-12) side = 1;  // straight above or below: any side, +y by convention
       const Vector3d dir = Vector3d::UnitY() * (side > 0 ? 1 : -1);
+      // Only the parts the yarn starts out on (within half a radius sum of touching: the rod or
+      // cord it crosses, which it starts beside, see above).
+      // The side is a direction, right for a straight vertical part; on the struts and rings, whose
+      // normals turn, it would flip the contact of a yarn that reaches them later from outside
+      // (measured on interlock-28's column 1: yarn 2 pushed into heddle 4's strut frame). A part
+      // that starts clear of the yarn needs no side: its closest-point normal is right.
       for (int part : hk.beams())
-        h.sides.push_back({yj.beam, part, dir});
+        if (distance_to_polyline(h.beams[part].points, p) <
+            1.5 * (c.yarn.section.radius + h.beams[part].spec.radius))
+          h.sides.push_back({yj.beam, part, dir});
     }
   }
   h.size = L;

@@ -165,3 +165,46 @@ TEST_CASE("friction rejects bad arguments with the argument named", "[full][fric
   CHECK_THROWS_WITH(regularized_coulomb(Eigen::Vector3d(nan, 0, 0), 1, mu, kt),
                     Catch::Contains("trial_elastic_slip must"));
 }
+
+TEST_CASE("friction with a stick length: closed forms, tangents by central differences, continuity",
+          "[full][friction_law][fd]") {
+  // kt = μ N / s: stick while |u| <= s whatever N is (friction_law.hpp).
+  constexpr double s = 12.5e-6;  // [m]
+  std::mt19937 rng(7311);
+  auto force = [](const Eigen::Vector3d& u, double N) {
+    return regularized_coulomb_slip_length(u, N, mu, s).force;
+  };
+  for (int trial = 0; trial < 40; ++trial) {
+    std::uniform_real_distribution<double> normal(0.01, 2.0), ratio(0.05, 5.0);
+    const double N = normal(rng), r = ratio(rng);
+    if (std::abs(r - 1) < 0.02) continue;  // the kink at |u| = s
+    const Eigen::Vector3d u = r * s * random_direction(rng);
+    const FrictionLawValue v = regularized_coulomb_slip_length(u, N, mu, s);
+    CHECK(v.sliding == (r > 1));
+    if (v.sliding) {
+      CHECK(v.force.norm() == Approx(mu * N).epsilon(1e-13));
+      CHECK((v.elastic_slip - s * u.normalized()).norm() <= 1e-14 * s);
+    } else {
+      CHECK((v.force - mu * N / s * u).norm() <= 1e-13 * mu * N);
+      CHECK(v.elastic_slip == u);
+    }
+    // The same force as the stiffness form with kt = μ N / s (one law, two parametrisations).
+    CHECK((v.force - regularized_coulomb(u, N, mu, mu * N / s).force).norm() <= 1e-13 * mu * N);
+    // Tangents, N included: the stick branch depends on N through kt.
+    const double hu = 1e-6 * u.norm(), hN = 1e-6 * N;
+    for (int j = 0; j < 3; ++j) {
+      Eigen::Vector3d up = u, um = u;
+      up[j] += hu, um[j] -= hu;
+      const Eigen::Vector3d fd = (force(up, N) - force(um, N)) / (2 * hu);
+      CHECK((v.dforce_dslip.col(j) - fd).norm() <= 1e-6 * v.dforce_dslip.norm());
+    }
+    const Eigen::Vector3d fdN = (force(u, N + hN) - force(u, N - hN)) / (2 * hN);
+    CHECK((v.dforce_dnormal - fdN).norm() <= 1e-6 * (v.dforce_dnormal.norm() + mu));
+  }
+  // Continuous across |u| = s.
+  const Eigen::Vector3d d = Eigen::Vector3d(1, 2, -2).normalized();
+  CHECK((force((1 - 1e-9) * s * d, 0.7) - force((1 + 1e-9) * s * d, 0.7)).norm() <= 1e-8 * mu * 0.7);
+  // Zero normal force transmits nothing; a bad length is refused by name.
+  CHECK(regularized_coulomb_slip_length(0.5 * s * d, 0.0, mu, s).force.norm() == 0);
+  CHECK_THROWS_WITH(regularized_coulomb_slip_length(s * d, 1.0, mu, 0.0), Catch::Contains("slip_length"));
+}

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <map>
 
 #include "src/core/input_error.hpp"
 #include "src/harness/case_reader.hpp"
@@ -53,8 +54,14 @@ TEST_CASE("layout: a yarn that starts out through another heddle gets the side o
           "[harness][layout]") {
   const HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
   const HarnessLayout h = build_layout(c);
-  // Layers 1 and 3 of a column share a hole line: yarn 1 crosses heddle 3's rods, and the other way.
+  // Layers 1 and 3 of a column share a hole line: yarn 1 crosses heddle 3's upper rod, yarn 3
+  // heddle 1's lower rod (the eyelets are a layer apart in height): one rod per pair of each.
   REQUIRE(!h.sides.empty());
+  std::map<std::pair<int, int>, int> per_pair;
+  for (const LayoutSide& s : h.sides)
+    ++per_pair[{s.yarn_beam, h.beams[s.part_beam].heddle}];
+  for (const auto& [pair, parts] : per_pair)
+    CHECK(parts == 1);
   for (const LayoutSide& s : h.sides) {
     // It starts beside the other heddle's axis, not on it: no initial overlap to resolve.
     const LayoutBeam& rod = h.beams[s.part_beam];
@@ -70,6 +77,10 @@ TEST_CASE("layout: a yarn that starts out through another heddle gets the side o
     const double column = column_y(c, c.heddles[yarn.yarn].column);
     const double hole = c.holes[c.heddles[part.heddle].hole].y;
     CHECK(s.direction.y() * (column - hole) > 0);
+    // Only on the straight parts the yarn starts out against: a rod or the cord, whose normals are
+    // along y there. The struts and rings turn their normals; a yarn reaches them later, from
+    // outside, and a side imposed there would flip it inwards.
+    CHECK((part.kind == PartKind::rod || part.kind == PartKind::cord));
   }
 }
 
