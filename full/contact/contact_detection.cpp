@@ -13,6 +13,12 @@ namespace {
 /// sliding from a heddle's rod onto the struts that leave its end), so a side, imposed or
 /// remembered, would be crossed without anything passing through.
 constexpr double kEndZone = 0.5;
+/// A found normal is flipped onto a side only when it makes more than 120° with it. Measured on
+/// interlock-28's column 1 (pick 1): a yarn sliding up another heddle's rod met a rod element's end,
+/// where the clamped closest point gave a nearly vertical normal with a small component against
+/// the remembered horizontal side; flipped, it became two contacts of 6 N with gaps of −2 mm that
+/// clamped the yarn to the rod and dragged the heddle up.
+constexpr double kFlipCosine = 0.5;
 
 bool near_end(const Beam& beam, double p) {
   return p <= kEndZone || p >= static_cast<double>(beam.nodes.size() - 1) - kEndZone;
@@ -266,7 +272,9 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
             side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
           else if (settings.side_of)
             side = settings.side_of(z.beam_a, z.beam_b, s.pa, s.pb);
-          if (n.dot(side) < 0) n = -n, flipped = true;
+          // Flipped only when clearly against the side: a normal nearly across it (the closest point
+          // has gone round the part) carries no information on which side B is.
+          if (n.dot(side) < -kFlipCosine * side.norm()) n = -n, flipped = true;
         }
         out.push_back({z.beam_a,
                        z.beam_b,

@@ -133,3 +133,29 @@ TEST_CASE("no side is imposed on a contact at a beam's end, where the normal tur
     }
   }
 }
+
+TEST_CASE("a side flips only a normal that is clearly against it, not one across it",
+          "[full][contact_detection]") {
+  // Rod B, tilted 5.7° out of the y-z plane's vertical, passes rod A at 2.5 R along the common
+  // perpendicular m = (0, 1, −0.1)/|·|: nearly across the imposed side "B above A" (+z), with a
+  // small component against it. That says nothing about which side B is on; flipped, the open
+  // pair (gap 0.5 R) would become a penetration of 4.5 R. A normal more than 120° from the side is
+  // still flipped (the test above).
+  const double R = 1e-3;
+  const Eigen::Vector3d t = Eigen::Vector3d(0, 0.1, 1).normalized();
+  const Eigen::Vector3d m = Eigen::Vector3d::UnitX().cross(t).normalized() * -1;  // (0, 1, −0.1)/|·|
+  const Eigen::Vector3d c = 2.5 * R * m;
+  BeamModel model;
+  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
+  model.add_straight_beam("B", c - 0.02 * t, c + 0.02 * t, Eigen::Vector3d::UnitX(), 4, p);
+  ContactTerm contact(model, {.detection = {}});
+  contact.impose_side(0, 1, {0, 0, 1});
+  contact.regenerate(model.reference());
+  const auto states = contact.states(model.reference());
+  REQUIRE(states.size() == 1);
+  const ContactState& s = states.front();
+  const Eigen::Vector3d n = (s.beam_a == 0 ? 1.0 : -1.0) * s.normal;  // from A to B
+  CHECK(n.dot(m) == Approx(1).margin(1e-9));
+  CHECK(s.gap == Approx(0.5 * R).margin(1e-9));
+}
