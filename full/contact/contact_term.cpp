@@ -12,6 +12,8 @@ namespace heddle::full {
 ContactTerm::ContactTerm(const BeamModel& model, ContactSettings settings)
     : model_(model), settings_(settings) {
   if (settings_.friction < 0) throw std::invalid_argument("ContactSettings: friction must be >= 0");
+  if (!(settings_.max_penalty_growth >= 1))
+    throw std::invalid_argument("ContactSettings: max_penalty_growth must be >= 1");
   if (!(settings_.penetration_fraction > 0))
     throw std::invalid_argument("ContactSettings: penetration_fraction must be > 0");
   if (!(settings_.regularization_fraction > 0) || settings_.regularization_fraction > 1)
@@ -166,7 +168,8 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
       if (w.first > allowed && w.second > 0) {
         const double g0 = settings_.regularization_fraction * allowed;
         double& k = penalties_.try_emplace(key, default_penalty_).first->second;
-        k = std::max(k, std::min(100 * k, penalty_for_penetration(w.second, 0.5 * allowed, g0)));
+        k = std::max(k, std::min(settings_.max_penalty_growth * k,
+                                 penalty_for_penetration(w.second, 0.5 * allowed, g0)));
       }
     }
   }

@@ -42,6 +42,9 @@ struct ContactSettings {
   /// Adapt penalties only at the first regeneration of a Newton solve (from the last converged
   /// state), not at every one: a penalty that changes between iterations changes the residual.
   bool adapt_at_solve_start_only = false;
+  /// At most this factor of penalty growth per adaptation: a pair found deep at a solve's start
+  /// would otherwise have its force multiplied at once (measured: 13 times, 290 N of residual).
+  double max_penalty_growth = 100;
   DetectionSettings detection;
 };
 

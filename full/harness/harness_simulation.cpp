@@ -69,6 +69,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
                      .initial_penalty = settings.initial_penalty,
                      .max_regenerations = settings.max_regenerations,
                      .adapt_at_solve_start_only = true,
+                     .max_penalty_growth = settings.max_penalty_growth,
                      .detection = {}};
   std::vector<int> owner = heddle_of_beam_;
   const double step_motion = settings_.max_motion_per_solve;

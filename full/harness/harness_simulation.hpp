@@ -67,6 +67,10 @@ struct HarnessRunSettings {
   /// stiffness tied to the normal penalty instead (0 here), the stick zone was μ N / k, nanometres,
   /// and Newton turned round every change of slip direction (docs/harness-model.md, Status).
   double friction_slip_fraction = 0.05;
+  /// Penalty growth per solve at most this factor (the contact term's default is 100). On
+  /// interlock-28's column 1 the first solve of pick 2 found yarn 1 0.064 mm deep in heddle 1's
+  /// lower ring; raising its penalty 13 times at once gave 290 N of residual and the run stopped.
+  double max_penalty_growth = 2;
   /// Hold each heddle bottom in x and y at its hole (a lower guide board, as looms have under the
   /// harness); the spring still pulls it down. Without it a heddle is a pendulum whose sideways
   /// stiffness (spring force / length, a few N/m) Newton overshoots into the yarns.

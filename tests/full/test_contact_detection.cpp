@@ -159,3 +159,26 @@ TEST_CASE("a side flips only a normal that is clearly against it, not one across
   CHECK(n.dot(m) == Approx(1).margin(1e-9));
   CHECK(s.gap == Approx(0.5 * R).margin(1e-9));
 }
+
+TEST_CASE("penalty adaptation aims at half the allowed penetration, its growth capped per solve",
+          "[full][contact_term]") {
+  // Rods A (along x) and B (along y, 1.8 R below): penetration p = 0.2 R against the allowed
+  // 0.05 R. With g0 = 0.25 · 0.05 R the force at the default k is k (p − g0/2); the penalty that
+  // gives that force at half the allowed penetration is k (p − g0/2) / (0.025 R − g0/2), 10.33 k.
+  const double R = 1e-3;
+  BeamModel model;
+  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
+  model.add_straight_beam("B", {0, -0.02, -1.8 * R}, {0, 0.02, -1.8 * R}, {0, 0, 1}, 4, p);
+  const double k0 = 1e-3 * 200e9 * R, g0 = 0.25 * 0.05 * R;
+  const double target = k0 * (0.2 * R - 0.5 * g0) / (0.025 * R - 0.5 * g0);
+  for (double cap : {100.0, 2.0}) {
+    ContactTerm contact(model, {.max_penalty_growth = cap, .detection = {}});
+    contact.newton_begin(model.reference());
+    contact.newton_iteration(model.reference());
+    INFO("cap " << cap);
+    CHECK(contact.penalty(0, 1) == Approx(std::min(target, cap * k0)).epsilon(1e-9));
+  }
+  CHECK_THROWS_WITH(ContactTerm(model, {.max_penalty_growth = 0.5, .detection = {}}),
+                    Catch::Contains("max_penalty_growth"));
+}
