@@ -14,10 +14,10 @@ namespace {
 /// remembered, would be crossed without anything passing through.
 constexpr double kEndZone = 0.5;
 /// A found normal is flipped onto a side only when it makes more than 120° with it. Measured on
-/// interlock-28's column 1 (pick 1): a yarn sliding up another heddle's rod met a rod element's end,
-/// where the clamped closest point gave a nearly vertical normal with a small component against
-/// the remembered horizontal side; flipped, it became two contacts of 6 N with gaps of −2 mm that
-/// clamped the yarn to the rod and dragged the heddle up.
+/// interlock-28's column 1 (pick 1): a yarn sliding up another heddle's rod reached a point where
+/// the found normal was nearly vertical, with a small component against the remembered horizontal
+/// side (why it turned vertical there was not traced); flipped, it became two contacts of 6 N with
+/// gaps of −2 mm that clamped the yarn to the rod and dragged the heddle up.
 constexpr double kFlipCosine = 0.5;
 
 bool near_end(const Beam& beam, double p) {
