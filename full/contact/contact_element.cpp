@@ -248,7 +248,13 @@ ContactResponse contact_residual_tangent(const ContactMap& map, const Eigen::Vec
   for (int k = 0; k < 3; ++k)
     S.row(k) = map.directional_gradient(P.col(k)).transpose();
   r += S.transpose() * f.force;
-  if (K) *K += S.transpose() * (f.dforce_dslip * S + normal.dforce_dgap * f.dforce_dnormal * dg.transpose());
+  if (!K) return out;
+  Eigen::Matrix3d dT_du = f.dforce_dslip;
+  if (const Eigen::Vector3d u = history_slip + slip; f.sliding && laws.secant_slip_tangent && u.norm() > 0) {
+    const Eigen::Vector3d t = u / u.norm();
+    dT_du += (f.force.norm() / u.norm()) * t * t.transpose();
+  }
+  *K += S.transpose() * (dT_du * S + normal.dforce_dgap * f.dforce_dnormal * dg.transpose());
   return out;
 }
 

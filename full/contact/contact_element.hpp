@@ -80,6 +80,9 @@ struct ContactLaws {
   double friction = 0;              ///< μ
   double tangential_stiffness = 0;  ///< k_t [N/m]
   double slip_length = 0;           ///< stick zone [m]; > 0: used instead of k_t (friction_law.hpp)
+  /// In slip, K uses the secant μ N / |u| along the slip direction too, where the law's own tangent
+  /// is zero (the residual is unchanged: converged states are exact). See ContactSettings.
+  bool secant_slip_tangent = false;
 };
 
 struct ContactResponse {

@@ -52,9 +52,12 @@ double ContactTerm::penalty(int a, int b) const {
 
 ContactLaws ContactTerm::laws(const Element& e) const {
   const double k = penalty(e.where.beam_a, e.where.beam_b);
-  return {k, settings_.regularization_fraction * allowed_penetration(e.where.beam_a, e.where.beam_b),
-          settings_.friction, settings_.tangential_stiffness_factor * k,
-          settings_.slip_length_fraction * min_radius(e.where.beam_a, e.where.beam_b)};
+  return {k,
+          settings_.regularization_fraction * allowed_penetration(e.where.beam_a, e.where.beam_b),
+          settings_.friction,
+          settings_.tangential_stiffness_factor * k,
+          settings_.slip_length_fraction * min_radius(e.where.beam_a, e.where.beam_b),
+          settings_.secant_slip_after >= 0 && iterations_ > settings_.secant_slip_after};
 }
 
 ContactResponse ContactTerm::evaluate(const Element& e, const Eigen::VectorXd& x, ContactVector* r,
@@ -81,9 +84,11 @@ void ContactTerm::newton_begin(const Eigen::VectorXd& x) {
   penalties_ = committed_.penalties;  // a failed attempt must not leave its penalties behind
   last_correction_ = std::numeric_limits<double>::infinity();
   regenerations_ = 0;
+  iterations_ = 0;
 }
 
 void ContactTerm::newton_iteration(const Eigen::VectorXd& x) {
+  ++iterations_;
   if (last_correction_ > settings_.settle_fraction * smallest_radius_ &&
       (settings_.max_regenerations <= 0 || regenerations_ < settings_.max_regenerations)) {
     regenerate(x);

@@ -30,6 +30,16 @@ struct ContactSettings {
   double tangential_stiffness_factor = 1;  ///< k_t / k (when slip_length_fraction is 0)
   /// Stick zone of friction as a fraction of the pair's smaller radius (0: k_t from the factor above).
   double slip_length_fraction = 0;
+  /// Newton's tangent in slip: the law's own (zero stiffness along the slip direction) up to this
+  /// iteration of a solve, then with the secant μ N / |u| there as well (-1: never). A point that
+  /// Newton moves from slip one way to slip the other way, past a stick zone the true state lies in,
+  /// sees no friction stiffness on either side, and a soft part (a heddle swinging along the warp,
+  /// about 10 N/m) is thrown back and forth across it: a 2-cycle (measured on interlock-28's
+  /// column 1). With the secant each iterate lands at the force balance of the secant spring, which
+  /// shrinks |u| towards the stick zone: the fixed-point (Kačanov) iteration of a monotone law,
+  /// linear where Newton is quadratic, hence only once a solve has failed to converge quickly.
+  /// The residual is the same either way.
+  int secant_slip_after = -1;
   double initial_penalty = 0;  ///< k before adaptation [N/m]; 0: 1e-3 E_min R_min
   /// Elements are regenerated at a Newton iteration only while the last correction moved some node
   /// by more than this fraction of the smallest radius (and always at the first iteration of a solve):
@@ -142,6 +152,7 @@ class ContactTerm final : public Term {
   double smallest_radius_ = 0;
   double regeneration_seconds_ = 0;
   int regenerations_ = 0;       // in the current Newton solve
+  int iterations_ = 0;          // Newton iterations of the current solve so far (secant_slip_after)
   double last_correction_ = 0;  // largest node displacement of the last Newton correction [m]
 };
 

@@ -20,7 +20,7 @@ void put_report(ByteWriter& w, const RunReport& p) {
   w.put(p.steps).put(p.iterations).put(p.cutbacks).put(p.seconds).put(p.assembly_seconds);
   w.put(p.contact_seconds).put(p.factorization_seconds).put(p.analyses).put(p.factorizations);
   w.put(p.krylov_iterations).put(p.lu_fallbacks).put(p.analyze_seconds).put(p.factorize_seconds);
-  w.put(p.solve_seconds).put(p.dofs);
+  w.put(p.solve_seconds).put(p.dofs).put(p.relaxed_solves);
 }
 RunReport get_report(ByteReader& r) {
   RunReport p;
@@ -30,7 +30,7 @@ RunReport get_report(ByteReader& r) {
   p.analyses = r.get<int>(), p.factorizations = r.get<int>();
   p.krylov_iterations = r.get<int>(), p.lu_fallbacks = r.get<int>();
   p.analyze_seconds = r.get<double>(), p.factorize_seconds = r.get<double>();
-  p.solve_seconds = r.get<double>(), p.dofs = r.get<int>();
+  p.solve_seconds = r.get<double>(), p.dofs = r.get<int>(), p.relaxed_solves = r.get<int>();
   return p;
 }
 
@@ -90,7 +90,7 @@ ContactMemory get_contact(ByteReader& r) {
 void put_record(ByteWriter& w, const StepRecord& s) {
   w.put(s.step).put(s.pick).put(s.step_in_stage).put(s.stage_steps);
   w.put_vector(s.target).put_vector(s.z_top).put_vector(s.force).put_vector(s.eyelet_error);
-  w.put(s.iterations).put(s.cutbacks).put(s.contacts).put(s.seconds);
+  w.put(s.iterations).put(s.cutbacks).put(s.contacts).put(s.seconds).put(s.relaxed);
 }
 StepRecord get_record(ByteReader& r) {
   StepRecord s;
@@ -98,7 +98,7 @@ StepRecord get_record(ByteReader& r) {
   s.target = r.get_vector<int>(), s.z_top = r.get_vector<double>();
   s.force = r.get_vector<double>(), s.eyelet_error = r.get_vector<double>();
   s.iterations = r.get<int>(), s.cutbacks = r.get<int>(), s.contacts = r.get<int>();
-  s.seconds = r.get<double>();
+  s.seconds = r.get<double>(), s.relaxed = r.get<int>();
   return s;
 }
 

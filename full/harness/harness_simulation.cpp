@@ -66,6 +66,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
                      .penetration_fraction = c.shed.penetration_fraction,
                      .regularization_fraction = settings.regularization_fraction,
                      .slip_length_fraction = settings.friction_slip_fraction,
+                     .secant_slip_after = settings.friction_secant_after,
                      .initial_penalty = settings.initial_penalty,
                      .max_regenerations = settings.max_regenerations,
                      .adapt_at_solve_start_only = true,
@@ -189,6 +190,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     const PathResult res = path.follow(x_, (s - 1) * h, s * h);
     rep.iterations += res.iterations;
     rep.cutbacks += res.cutbacks;
+    rep.relaxed_solves += res.relaxed;
     if (!res.completed) {
       std::ostringstream msg;
       msg << st.name << ", step " << s << " of " << st.steps << ": Newton " << to_string(res.failure.status)
@@ -209,6 +211,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     rec.target = st.target;
     rec.iterations = res.iterations;
     rec.cutbacks = res.cutbacks;
+    rec.relaxed = res.relaxed;
     rec.contacts = static_cast<int>(contact_->element_count());
     const Eigen::VectorXd react = newton.reactions(x_, s * h);
     for (int k = 0; k < nh; ++k) {

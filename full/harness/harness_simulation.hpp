@@ -43,7 +43,13 @@ namespace heddle::full {
 struct HarnessRunSettings {
   /// Residual within 1e-5 of the force scale (a few 1e-5 N against heddle forces of 0.1 to 1 N, where
   /// the stiff steel parts leave a round-off floor near 1e-6 of it), increments within 10 nm.
-  NewtonSettings newton{.max_iterations = 25, .residual_tolerance = 1e-5, .increment_tolerance = 1e-8};
+  /// A solve stuck at the iteration limit within 10 times the residual criterion (a limit cycle of
+  /// a few 1e-5 to 1e-4 N, from contact onset or a stick/slip switch on a fixed contact set) is
+  /// accepted at its best iterate and counted in RunReport::relaxed_solves.
+  NewtonSettings newton{.max_iterations = 25,
+                        .residual_tolerance = 1e-5,
+                        .increment_tolerance = 1e-8,
+                        .relaxed_acceptance = 10};
   int settle_steps = 4;             ///< load-ramp steps on the starting configuration
   int max_cutbacks_per_step = 8;    ///< sub-step halvings before a step is given up
   double blocked_tolerance = 5e-3;  ///< eyelet farther than this from its target: blocked [m]
@@ -67,6 +73,11 @@ struct HarnessRunSettings {
   /// stiffness tied to the normal penalty instead (0 here), the stick zone was μ N / k, nanometres,
   /// and Newton turned round every change of slip direction (docs/harness-model.md, Status).
   double friction_slip_fraction = 0.05;
+  /// From this Newton iteration of a solve on, friction's tangent in slip has the secant along the
+  /// slip direction (ContactSettings::secant_slip_after): on column 1 a yarn resting in a heddle's
+  /// ring flipped between slip one way and slip the other every iterate, the heddle swinging
+  /// 0.13 mm along x. From the first iteration, the transition took 3 to 4 times the iterations.
+  int friction_secant_after = 8;
   /// Penalty growth per solve at most this factor (the contact term's default is 100). On
   /// interlock-28's column 1 the first solve of pick 2 found yarn 1 0.064 mm deep in heddle 1's
   /// lower ring; raising its penalty 13 times at once gave 290 N of residual and the run stopped.
@@ -97,6 +108,7 @@ struct StepRecord {
   std::vector<double> force;         ///< vertical reaction at the top [N]
   std::vector<double> eyelet_error;  ///< eyelet height minus where a free heddle would put it [m]
   int iterations = 0, cutbacks = 0, contacts = 0;
+  int relaxed = 0;  ///< solves of this step accepted at the relaxed residual (NewtonSettings)
   double seconds = 0;
 };
 
@@ -104,6 +116,7 @@ struct RunReport {
   bool completed = false;
   std::string failure;  ///< where and why the run stopped, with the residual history
   int steps = 0, iterations = 0, cutbacks = 0;
+  int relaxed_solves = 0;  ///< solves accepted at the relaxed residual (NewtonSettings::relaxed_acceptance)
   double seconds = 0;
   double assembly_seconds = 0, contact_seconds = 0, factorization_seconds = 0;
   /// Linear-solver detail: symbolic analyses (a new sparsity pattern), numeric factorizations, and

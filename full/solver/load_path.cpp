@@ -48,6 +48,7 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
     newton_.commit_step(x);
     res.lambda = (direction * (to - target) <= 1e-14 * std::abs(span)) ? to : target;
     ++res.steps;
+    if (nr.relaxed) ++res.relaxed;
     if (on_step) on_step(res.lambda, nr, x);
     if (nr.iterations <= settings_.easy_iterations)
       step = std::min(step * settings_.growth, settings_.max_step);

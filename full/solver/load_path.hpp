@@ -35,6 +35,7 @@ struct PathResult {
   int steps = 0;       ///< converged steps
   int iterations = 0;  ///< Newton iterations, failed attempts included
   int cutbacks = 0;
+  int relaxed = 0;       ///< converged steps accepted by NewtonSettings::relaxed_acceptance
   NewtonResult failure;  ///< the last failed attempt, when not completed
 };
 

@@ -116,6 +116,20 @@ Eigen::VectorXd NewtonSolver::reactions(const Eigen::VectorXd& x, double lambda)
   return out;
 }
 
+void NewtonSolver::accept_relaxed(Eigen::VectorXd& x, const Eigen::VectorXd& x_best, double lambda,
+                                  double criterion, NewtonResult& res) {
+  // The residual is evaluated again at the best iterate with the terms as they are now (a contact
+  // set regenerated after that iterate may differ), so that what is accepted is what is committed.
+  Eigen::VectorXd r;
+  assemble(x_best, lambda, r, false);
+  const double norm = free_norm(r);
+  if (!(norm <= settings_.relaxed_acceptance * criterion)) return;
+  x = x_best;
+  res.residual_history.push_back(norm);
+  res.status = NewtonStatus::converged;
+  res.relaxed = true;
+}
+
 NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   NewtonResult res;
   linear_.forget_failures();
@@ -128,6 +142,8 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   double first_norm = -1, prev_norm = -1, alpha = 1, inc = 0;
   double last_increment = std::numeric_limits<double>::infinity();
   int halvings = 0;
+  Eigen::VectorXd x_best;  // the smallest-residual iterate, for relaxed acceptance
+  double best_norm = std::numeric_limits<double>::infinity();
 
   for (int iter = 0;; ++iter) {
     double norm = std::numeric_limits<double>::quiet_NaN();
@@ -181,8 +197,13 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
       res.status = NewtonStatus::diverged;
       return res;
     }
+    const double criterion =
+        settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
+    if (settings_.relaxed_acceptance > 0 && norm < best_norm) best_norm = norm, x_best = x;
     if (res.iterations >= settings_.max_iterations) {
       res.status = NewtonStatus::max_iterations;
+      if (best_norm <= settings_.relaxed_acceptance * criterion)
+        accept_relaxed(x, x_best, lambda, criterion, res);
       return res;
     }
 

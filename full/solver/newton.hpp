@@ -39,6 +39,11 @@ struct NewtonSettings {
   double residual_floor = 1e-12;      ///< absolute [N]
   double increment_tolerance = 1e-9;  ///< on ‖Δx‖∞, positions scaled by the length scale
   double divergence_factor = 1e10;    ///< residual growth over the first one that counts as divergence
+  /// A solve that reaches max_iterations is accepted at its smallest-residual iterate when that
+  /// residual is within this factor of the residual criterion above (0: never; the increment test is
+  /// waived). Meant for the limit cycles a piecewise-smooth residual (contact onset, stick/slip)
+  /// leaves just above a tight tolerance; NewtonResult::relaxed says it happened.
+  double relaxed_acceptance = 0;
   /// Shift added to the director diagonal of the tangent in the linear solve only, relative to the
   /// mean director diagonal (0: none). The residual is not changed, so a converged state is exact;
   /// what changes is that nearly free director modes (a circular yarn rolling on a curved contact
@@ -70,6 +75,9 @@ struct NewtonResult {
   int iterations = 0;
   std::vector<double> residual_history;  ///< ‖R_free‖ before each iteration, then the final one
   double reference_force = 0;            ///< F_ref used in the test [N]
+  /// Converged by relaxed_acceptance: x is the smallest-residual iterate, whose residual is the
+  /// last entry of residual_history.
+  bool relaxed = false;
 };
 
 struct SolverTimings {
@@ -107,6 +115,10 @@ class NewtonSolver {
   /// Assembles R (all DOFs) and K with prescribed rows/columns replaced by identity.
   void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r, bool with_tangent);
   double free_norm(const Eigen::VectorXd& r) const;
+  /// At the iteration limit: x = x_best and converged (relaxed) if its residual, evaluated again,
+  /// is within relaxed_acceptance · criterion; otherwise nothing changes.
+  void accept_relaxed(Eigen::VectorXd& x, const Eigen::VectorXd& x_best, double lambda, double criterion,
+                      NewtonResult& res);
 
   const StaticProblem& problem_;
   NewtonSettings settings_;

@@ -167,6 +167,7 @@ json summary_json(const HarnessCase& c, const std::vector<full::StepRecord>& ste
             {"steps", rep.steps},
             {"newton_iterations", rep.iterations},
             {"cutbacks", rep.cutbacks},
+            {"relaxed_solves", rep.relaxed_solves},
             {"assembly_seconds", rep.assembly_seconds},
             {"contact_seconds", rep.contact_seconds},
             {"linear_solver_seconds", rep.factorization_seconds},

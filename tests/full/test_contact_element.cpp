@@ -174,3 +174,41 @@ TEST_CASE("closest-point axis normal: tangent equals differences with the closes
     }
   }
 }
+
+TEST_CASE("the secant slip tangent adds mu N / |u| along the slip direction only",
+          "[full][contact_element][friction]") {
+  const double R = 1e-3, mu = 0.3, s = 1e-6, drag = 5e-6;
+  const SurfaceParticle a{0, 0.1, {0, R}}, b{1, -0.05, {-R, 0}};
+  const ContactMap map = contact_map({0, 1, 2}, a, {3, 4, 5}, b);
+  const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  const ContactVector q_start = crossing_state(2 * R - 8e-6);
+  const Eigen::Vector3d hist(2e-7, -1e-7, 0);
+  for (const double d : {drag, 1e-8}) {  // slip, then stick
+    // B translated rigidly: its particle moves by the same vector, so the trial slip is exactly
+    // u = hist + (d, 0.3 d, 0).
+    ContactVector q = q_start;
+    for (int k = 0; k < 3; ++k)
+      q[27 + 9 * k] += d, q[27 + 9 * k + 1] += 0.3 * d;
+    const Eigen::Vector3d u = hist + Eigen::Vector3d(d, 0.3 * d, 0);
+    ContactVector r0, r1;
+    ContactMatrix K0, K1;
+    const ContactResponse c =
+        contact_residual_tangent(map, n, q, q_start, hist, {1e5, 2e-6, mu, 0, s, false}, r0, &K0);
+    contact_residual_tangent(map, n, q, q_start, hist, {1e5, 2e-6, mu, 0, s, true}, r1, &K1);
+    INFO("drag " << d << ", |u| = " << u.norm() << ", sliding " << c.sliding);
+    REQUIRE(c.sliding == (u.norm() > s));
+    CHECK((r1 - r0).norm() == 0.0);  // the residual is the law's, whatever the tangent
+    // Quadratic forms of the difference for a rigid motion of B along the slip direction t and
+    // across it (in the tangent plane): μ N / |u| and 0 in slip, 0 and 0 in stick.
+    const Eigen::Vector3d t = u.normalized(), across = n.cross(t);
+    auto form = [&](const Eigen::Vector3d& dir) {
+      ContactVector dq = ContactVector::Zero();
+      for (int k = 0; k < 3; ++k)
+        dq.segment<3>(27 + 9 * k) = dir;
+      return dq.dot((K1 - K0) * dq);
+    };
+    const double expected = c.sliding ? mu * c.normal_force / u.norm() : 0.0;
+    CHECK(form(t) == Approx(expected).margin(1e-9 * mu * c.normal_force / s));
+    CHECK(form(across) == Approx(0).margin(1e-9 * mu * c.normal_force / s));
+  }
+}

@@ -1,6 +1,8 @@
 // Newton solver and load stepping (full/solver/newton.hpp, load_path.hpp).
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
 
 #include "full/model/beam_model.hpp"
 #include "full/model/beam_term.hpp"
@@ -117,4 +119,53 @@ TEST_CASE("a free-floating beam gives a status, not a crash", "[full][newton]") 
   const NewtonResult r = newton.solve(x, 1);
   CHECK(r.status != NewtonStatus::converged);
   CHECK(x.allFinite());
+}
+
+namespace {
+// One free DOF with the residual √x for x > 0 and −2 √(−x) for x < 0: Newton maps x to −x for every
+// x (x − f/f' = x − 2x on both branches), an exact 2-cycle whose residuals are √|x| and 2 √|x|, the
+// model of a kinked contact residual that Newton circles round instead of converging.
+struct KinkedSpring : Term {
+  void declare_coupling(CouplingGraph& g) const override { g.add_clique(std::vector<int>{0}); }
+  void assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, TangentScatter* K) const override {
+    const double u = x[0], s = std::sqrt(std::abs(u));
+    r[0] += u > 0 ? s : -2 * s;
+    if (K) {
+      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
+      block(0, 0) = u > 0 ? 0.5 / s : 1 / s;
+      K->add_block(0, 0, block);
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("a limit cycle within the relaxed factor is accepted at its best iterate", "[full][newton]") {
+  KinkedSpring spring;
+  StaticProblem problem(9, 1.0);
+  problem.add_term(spring);
+  for (int c = 1; c < 9; ++c)
+    problem.prescribe(c, 0.0);
+  // From x = −u the residuals alternate 2 √u (first, so F_ref = 2 √u) and √u at x = +u. With a
+  // relative tolerance of 0.1 the criterion is 0.2 √u: the best iterate is 5 times above it.
+  const double u = 1e-4, best = std::sqrt(u);
+  for (double factor : {0.0, 2.0, 10.0}) {
+    NewtonSolver newton(problem,
+                        {.max_iterations = 12, .residual_tolerance = 0.1, .relaxed_acceptance = factor});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+    x[0] = -u;
+    const NewtonResult r = newton.solve(x, 1);
+    INFO("relaxed_acceptance " << factor);
+    REQUIRE(r.residual_history.size() >= 3);
+    CHECK(r.residual_history[1] == Approx(best).epsilon(1e-9));  // the cycle is there
+    if (factor == 10.0) {
+      CHECK(r.status == NewtonStatus::converged);
+      CHECK(r.relaxed);
+      CHECK(x[0] == Approx(u).epsilon(1e-9));  // the best iterate, not the last one (−u)
+      CHECK(r.residual_history.back() == Approx(best).epsilon(1e-9));
+    } else {
+      CHECK(r.status == NewtonStatus::max_iterations);
+      CHECK_FALSE(r.relaxed);
+      CHECK(x[0] == Approx(-u).epsilon(1e-9));  // 12 iterations from −u: back at −u
+    }
+  }
 }
