@@ -27,6 +27,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK)
+find_package(Threads REQUIRED)
 
 # Warnings and sanitizers as interface targets, linked by every target of the project.
 add_library(heddle_warnings INTERFACE)

@@ -6,8 +6,10 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <memory>
 
 #include "full/harness/harness_simulation.hpp"
+#include "full/harness/split_simulation.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/stopwatch.hpp"
 #include "src/harness/case_reader.hpp"
@@ -20,34 +22,49 @@ int main(int argc, char** argv) {
   CLI::App app{"heddle-bench-shedding: time the full shedding simulation of a case"};
   std::string case_file = "cases/interlock-28/case.toml";
   int last_pick = -1;
-  bool progress = false, umfpack = false;
+  bool progress = false, umfpack = false, no_split = false;
   app.add_option("case", case_file, "case file")->capture_default_str();
   app.add_option("--last-pick", last_pick, "stop after this pick (default: the whole card)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--progress", progress, "a line per step on stderr");
   app.add_flag("--umfpack", umfpack,
                "unsymmetric tangents by UMFPACK LU instead of GMRES on the symmetric part's LDLt");
+  app.add_flag("--no-split", no_split,
+               "one model for a case of several warp columns (default: one per column, side by side, as "
+               "heddle simulate runs it)");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto t0 = SteadyClock::now();
     HarnessCase c = read_case(case_file);
     c.card = read_loom_card(c.loom_card_path);
     check_card_heddles(c.card, c.heddle_count());
-    const HarnessLayout layout = build_layout(c);
     full::HarnessRunSettings settings;
     settings.last_pick = last_pick;
     if (umfpack) settings.newton.unsymmetric_solver = full::SparseLinearSolver::Unsymmetric::umfpack;
-    full::HarnessSimulation sim(c, layout, settings);
+    const bool split = !no_split && warp_columns(c).size() > 1;
+    const HarnessLayout layout = split ? HarnessLayout{} : build_layout(c);
+    std::unique_ptr<full::HarnessSimulation> whole;
+    std::unique_ptr<full::SplitHarnessSimulation> parts;
+    if (split)
+      parts = std::make_unique<full::SplitHarnessSimulation>(c, settings);
+    else
+      whole = std::make_unique<full::HarnessSimulation>(c, layout, settings);
+    const int planned = split ? parts->planned_steps() : whole->planned_steps();
     const double setup = seconds_since(t0);
-    const full::RunReport r = sim.run([&](const full::StepRecord& s) {
+    auto on_step = [&](const full::StepRecord& s) {
       if (progress)
         std::fprintf(stderr, "step %d (pick %d) %d iterations %d cut-backs %.1f s\n", s.step, s.pick,
                      s.iterations, s.cutbacks, s.seconds);
-    });
+    };
+    const full::RunReport r = split ? parts->run(on_step) : whole->run(on_step);
     const double wall = seconds_since(t0);
     std::printf("case %s: %d heddles, %d DOFs, %d planned steps (transition + %d picks x %d)\n",
-                c.name.c_str(), c.heddle_count(), r.dofs, sim.planned_steps(),
-                sim.planned_steps() / std::max(1, c.shed.steps_per_shed), c.shed.steps_per_shed);
+                c.name.c_str(), c.heddle_count(), r.dofs, planned,
+                planned / std::max(1, c.shed.steps_per_shed), c.shed.steps_per_shed);
+    if (split)
+      std::printf(
+          "split into %d warp columns solved side by side; smallest clearance between columns %.3f mm\n",
+          parts->parts(), 1e3 * r.column_clearance);
     std::printf("completed: %s%s%s\n", r.completed ? "yes" : "no", r.completed ? "" : ", ",
                 r.failure.c_str());
     std::printf("wall time %.1f s (set-up %.2f s), recorded steps %d, Newton iterations %d, cut-backs %d\n",

@@ -25,10 +25,11 @@ add_library(heddle_full
   harness/harness_simulation.cpp
   harness/harness_vtu.cpp
   harness/harness_checkpoint.cpp
+  harness/split_simulation.cpp
   verify/heddle_case.cpp
 )
 add_library(heddle::full ALIAS heddle_full)
 target_include_directories(heddle_full PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heddle_full
-  PUBLIC heddle::core Eigen3::Eigen
+  PUBLIC heddle::core Eigen3::Eigen Threads::Threads
   PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK heddle_options)

@@ -3,19 +3,23 @@
 #   newton_trace.sh HEDDLE CASE WORKDIR
 # Checks: the iterates of each solve are numbered 0, 1, 2, ... in order; lines minus solves (each
 # solve's iteration 0 is its starting point, not an iteration) equal summary.json's Newton
-# iterations; efforts.csv is byte-identical to a run without the trace.
+# iterations; efforts.csv is byte-identical to a run without the trace. A case of several warp
+# columns is split (one trace per column, newton-trace-column-K.tsv): the checks hold per file and
+# the iterations summed over the files.
 set -euo pipefail
 heddle=$1 case_file=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 "$heddle" simulate "$case_file" --out "$work/plain" --quiet --checkpoint-every 0 --vtu-every 0 --last-pick 1
 "$heddle" simulate "$case_file" --out "$work/traced" --quiet --checkpoint-every 0 --vtu-every 0 --last-pick 1 \
   --trace-newton
-trace=$work/traced/newton-trace.tsv
-head -1 "$trace" | grep -q '^solve	iteration	residual_N'
+shopt -s nullglob
+traces=("$work"/traced/newton-trace*.tsv)
+[ ${#traces[@]} -gt 0 ] || { echo "no trace written"; exit 1; }
+for trace in "${traces[@]}"; do head -1 "$trace" | grep -q '^solve	iteration	residual_N'; done
 cmp "$work/plain/efforts.csv" "$work/traced/efforts.csv"
 iterations=$(grep -o '"newton_iterations": *[0-9]*' "$work/traced/summary.json" | grep -o '[0-9]*$')
 awk -F'\t' -v expected="$iterations" '
-  NR == 1 { next }
+  FNR == 1 { solve = 0; next }
   {
     if ($2 == 0) { if ($1 != solve + 1) { print "solve " $1 " after " solve; bad = 1 } solve = $1; next_it = 1; solves++ }
     else { if ($1 != solve || $2 != next_it) { print "line " NR ": solve " $1 " iteration " $2; bad = 1 } next_it++; its++ }
@@ -26,4 +30,4 @@ awk -F'\t' -v expected="$iterations" '
     if (solves == 0) { print "no solve traced"; bad = 1 }
     if (bad) exit 1
     print solves " solves, " its " iterations traced"
-  }' "$trace"
+  }' "${traces[@]}"

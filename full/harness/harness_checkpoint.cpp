@@ -20,7 +20,7 @@ void put_report(ByteWriter& w, const RunReport& p) {
   w.put(p.steps).put(p.iterations).put(p.cutbacks).put(p.seconds).put(p.assembly_seconds);
   w.put(p.contact_seconds).put(p.factorization_seconds).put(p.analyses).put(p.factorizations);
   w.put(p.krylov_iterations).put(p.lu_fallbacks).put(p.analyze_seconds).put(p.factorize_seconds);
-  w.put(p.solve_seconds).put(p.dofs).put(p.relaxed_solves);
+  w.put(p.solve_seconds).put(p.dofs).put(p.relaxed_solves).put(p.column_clearance);
 }
 RunReport get_report(ByteReader& r) {
   RunReport p;
@@ -31,6 +31,7 @@ RunReport get_report(ByteReader& r) {
   p.krylov_iterations = r.get<int>(), p.lu_fallbacks = r.get<int>();
   p.analyze_seconds = r.get<double>(), p.factorize_seconds = r.get<double>();
   p.solve_seconds = r.get<double>(), p.dofs = r.get<int>(), p.relaxed_solves = r.get<int>();
+  p.column_clearance = r.get<double>();
   return p;
 }
 
@@ -102,6 +103,36 @@ StepRecord get_record(ByteReader& r) {
   return s;
 }
 
+// A state and, recursively, its parts (a split run).
+void put_state(ByteWriter& w, const SimulationState& s) {
+  w.put(s.stage).put(s.step_in_stage).put(s.step_counter);
+  put_report(w, s.report);
+  w.put_vector(std::vector<double>(s.x.data(), s.x.data() + s.x.size()));
+  put_contact(w, s.contact);
+  w.put<std::uint64_t>(s.parts.size());
+  for (const SimulationState& part : s.parts)
+    put_state(w, part);
+}
+SimulationState get_state(ByteReader& r, int depth) {
+  SimulationState s;
+  s.stage = r.get<int>(), s.step_in_stage = r.get<int>(), s.step_counter = r.get<int>();
+  s.report = get_report(r);
+  const std::vector<double> x = r.get_vector<double>();
+  s.x = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  s.contact = get_contact(r);
+  s.parts.resize(r.get_count(3 * sizeof(int)));
+  if (!s.parts.empty() && depth > 0) r.fail("a part of a split state is split again");
+  for (SimulationState& part : s.parts)
+    part = get_state(r, depth + 1);
+  return s;
+}
+Eigen::Index state_dofs(const SimulationState& s) {
+  Eigen::Index n = s.x.size();
+  for (const SimulationState& part : s.parts)
+    n += state_dofs(part);
+  return n;
+}
+
 }  // namespace
 
 std::string encode_checkpoint(const HarnessCheckpoint& ck) {
@@ -111,11 +142,7 @@ std::string encode_checkpoint(const HarnessCheckpoint& ck) {
   w.put(kCheckpointFormat);
   w.put_string(ck.case_file).put(ck.case_hash).put_string(ck.card_file).put(ck.card_hash);
   w.put(ck.first_pick).put(ck.last_pick).put(ck.dofs);
-  const SimulationState& s = ck.state;
-  w.put(s.stage).put(s.step_in_stage).put(s.step_counter);
-  put_report(w, s.report);
-  w.put_vector(std::vector<double>(s.x.data(), s.x.data() + s.x.size()));
-  put_contact(w, s.contact);
+  put_state(w, ck.state);
   w.put<std::uint64_t>(ck.records.size());
   for (const StepRecord& rec : ck.records)
     put_record(w, rec);
@@ -135,18 +162,13 @@ HarnessCheckpoint decode_checkpoint(const std::string& bytes, const std::string&
   ck.case_file = r.get_string(), ck.case_hash = r.get<std::uint64_t>();
   ck.card_file = r.get_string(), ck.card_hash = r.get<std::uint64_t>();
   ck.first_pick = r.get<int>(), ck.last_pick = r.get<int>(), ck.dofs = r.get<int>();
-  SimulationState& s = ck.state;
-  s.stage = r.get<int>(), s.step_in_stage = r.get<int>(), s.step_counter = r.get<int>();
-  s.report = get_report(r);
-  const std::vector<double> x = r.get_vector<double>();
-  s.x = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-  s.contact = get_contact(r);
+  ck.state = get_state(r, 0);
   ck.records.resize(r.get_count(8 * sizeof(int)));
   for (StepRecord& rec : ck.records)
     rec = get_record(r);
   if (!r.at_end()) r.fail("trailing bytes after the last record");
-  if (s.x.size() != ck.dofs)
-    r.fail("the state has " + std::to_string(s.x.size()) + " DOFs, the header says " +
+  if (state_dofs(ck.state) != ck.dofs)
+    r.fail("the state has " + std::to_string(state_dofs(ck.state)) + " DOFs, the header says " +
            std::to_string(ck.dofs));
   return ck;
 }

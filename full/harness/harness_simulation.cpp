@@ -186,6 +186,11 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
   };
   auto add_timings = [&] { add_timings_to(rep); };
   for (int s = first_step; s <= st.steps; ++s) {
+    if (stop_) {
+      rep.failure = "stopped";
+      add_timings();
+      return false;
+    }
     const auto t0 = SteadyClock::now();
     const PathResult res = path.follow(x_, (s - 1) * h, s * h);
     rep.iterations += res.iterations;
@@ -233,7 +238,8 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
                  .step_counter = step_counter_,
                  .report = so_far,
                  .x = x_,
-                 .contact = contact_->memory()});
+                 .contact = contact_->memory(),
+                 .parts = {}});
     }
   }
   add_timings();

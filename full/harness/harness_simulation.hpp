@@ -23,6 +23,7 @@
 ///   RunReport rep = sim.run([](const StepRecord& s) { print(s); });
 
 #include <Eigen/Core>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -117,6 +118,9 @@ struct RunReport {
   std::string failure;  ///< where and why the run stopped, with the residual history
   int steps = 0, iterations = 0, cutbacks = 0;
   int relaxed_solves = 0;  ///< solves accepted at the relaxed residual (NewtonSettings::relaxed_acceptance)
+  /// A run split by warp column (split_simulation.hpp): the smallest surface distance between two
+  /// columns over its recorded steps [m], capped at the distance looked at; -1: not split.
+  double column_clearance = -1;
   double seconds = 0;
   double assembly_seconds = 0, contact_seconds = 0, factorization_seconds = 0;
   /// Linear-solver detail: symbolic analyses (a new sparsity pattern), numeric factorizations, and
@@ -135,6 +139,9 @@ struct SimulationState {
   RunReport report;       ///< counters and timings so far
   Eigen::VectorXd x;
   ContactMemory contact;
+  /// A run split into independent parts (SplitHarnessSimulation): each part's state, in order;
+  /// x and contact are then empty.
+  std::vector<SimulationState> parts;
 };
 
 class HarnessSimulation {
@@ -159,6 +166,9 @@ class HarnessSimulation {
   int planned_steps() const;
   /// Heddle whose part beam b is (-1 for a yarn).
   int heddle_of_beam(int b) const { return heddle_of_beam_[b]; }
+  /// Asks a run() in progress (on another thread) to stop before its next step; it then returns
+  /// with completed = false and failure "stopped".
+  void request_stop() { stop_ = true; }
 
  private:
   struct Stage;
@@ -183,6 +193,7 @@ class HarnessSimulation {
   std::unique_ptr<JunctionTerm> junctions_;
   Eigen::VectorXd x_;
   int step_counter_ = 0;
+  std::atomic<bool> stop_{false};
   std::vector<double> eyelet_offset_;  // top height minus eyelet-centre height, reference [m]
 };
 

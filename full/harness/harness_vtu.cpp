@@ -106,4 +106,38 @@ results::PolylineMesh harness_mesh(const HarnessSimulation& sim, const HarnessLa
   return harness_mesh(sim.model(), layout, sim.state(), sim.contact().states(sim.state()), step, pick);
 }
 
+results::PolylineMesh harness_mesh(const SplitHarnessSimulation& sim, int step, int pick) {
+  results::PolylineMesh all;
+  int beams = 0;
+  for (int k = 0; k < sim.parts(); ++k) {
+    results::PolylineMesh m = harness_mesh(sim.part(k), sim.layout(k), step, pick);
+    const int offset = static_cast<int>(all.points.size());
+    for (results::DataArray& a : m.cell_data)
+      for (double& v : a.values)
+        if (a.name == "beam")
+          v += beams;
+        else if ((a.name == "heddle" || a.name == "yarn") && v > 0)
+          v = sim.heddles(k)[static_cast<int>(v) - 1] + 1;
+    beams += static_cast<int>(m.lines.size());
+    for (std::vector<int>& line : m.lines) {
+      for (int& p : line)
+        p += offset;
+      all.lines.push_back(std::move(line));
+    }
+    all.points.insert(all.points.end(), m.points.begin(), m.points.end());
+    if (k == 0) {
+      all.point_data = std::move(m.point_data), all.cell_data = std::move(m.cell_data);
+      all.field_data = std::move(m.field_data), all.comment = std::move(m.comment);
+      continue;
+    }
+    for (std::size_t a = 0; a < m.point_data.size(); ++a)
+      all.point_data[a].values.insert(all.point_data[a].values.end(), m.point_data[a].values.begin(),
+                                      m.point_data[a].values.end());
+    for (std::size_t a = 0; a < m.cell_data.size(); ++a)
+      all.cell_data[a].values.insert(all.cell_data[a].values.end(), m.cell_data[a].values.begin(),
+                                     m.cell_data[a].values.end());
+  }
+  return all;
+}
+
 }  // namespace heddle::full

@@ -21,6 +21,7 @@
 
 #include "full/contact/contact_term.hpp"
 #include "full/harness/harness_simulation.hpp"
+#include "full/harness/split_simulation.hpp"
 #include "full/model/beam_model.hpp"
 #include "src/harness/harness_layout.hpp"
 #include "src/results/vtu_writer.hpp"
@@ -47,5 +48,9 @@ results::PolylineMesh harness_mesh(const BeamModel& model, const HarnessLayout& 
 /// The same for the simulation's current (last converged) state.
 results::PolylineMesh harness_mesh(const HarnessSimulation& sim, const HarnessLayout& layout, int step,
                                    int pick);
+
+/// The whole harness of a split run: its columns' meshes one after the other, with `heddle` and
+/// `yarn` numbered as in the whole case and `beam` counted over all columns.
+results::PolylineMesh harness_mesh(const SplitHarnessSimulation& sim, int step, int pick);
 
 }  // namespace heddle::full

@@ -17,6 +17,7 @@
 #include "full/harness/harness_checkpoint.hpp"
 #include "full/harness/harness_simulation.hpp"
 #include "full/harness/harness_vtu.hpp"
+#include "full/harness/split_simulation.hpp"
 #include "src/core/atomic_file.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/read_file.hpp"
@@ -39,6 +40,7 @@ struct SimulateOptions {
   std::string resume;  // folder of a run to continue
   bool quiet = false;
   bool trace_newton = false;  // DIR/newton-trace.tsv
+  bool no_split = false;      // one model even when the case has several warp columns
   int first_pick = 1, last_pick = -1;
   int checkpoint_every = 20;
   int vtu_every = 10;  // 0: no ParaView series
@@ -168,6 +170,7 @@ json summary_json(const HarnessCase& c, const std::vector<full::StepRecord>& ste
             {"newton_iterations", rep.iterations},
             {"cutbacks", rep.cutbacks},
             {"relaxed_solves", rep.relaxed_solves},
+            {"column_clearance_m", rep.column_clearance >= 0 ? json(rep.column_clearance) : json(nullptr)},
             {"assembly_seconds", rep.assembly_seconds},
             {"contact_seconds", rep.contact_seconds},
             {"linear_solver_seconds", rep.factorization_seconds},
@@ -223,30 +226,51 @@ int run_simulate(const SimulateOptions& opt) {
   if (ck && (ck->case_hash != case_hash || ck->card_hash != card_hash))
     throw InputError(ck->case_hash != case_hash ? o.case_file : card_file.string(), 0, "--resume",
                      "the file changed since the checkpoint in " + o.resume + " was written");
-  const HarnessLayout layout = build_layout(c);
+  // Several warp columns: one model per column, solved side by side (split_simulation.hpp), unless
+  // --no-split; a resumed run keeps the way it was started.
+  const bool split = ck ? !ck->state.parts.empty() : (!o.no_split && warp_columns(c).size() > 1);
+  const HarnessLayout layout = split ? HarnessLayout{} : build_layout(c);
 
   full::HarnessRunSettings settings;
   settings.first_pick = o.first_pick, settings.last_pick = o.last_pick;
-  NewtonTrace trace;
-  if (o.trace_newton) settings.newton.trace = std::ref(trace);
-  full::HarnessSimulation sim(c, layout, settings);
-  if (ck && ck->dofs != sim.model().dof_count())
-    throw InputError(o.resume + "/" + kCheckpointName, 0, "--resume",
-                     "the checkpoint has " + std::to_string(ck->dofs) + " DOFs, this case builds " +
-                         std::to_string(sim.model().dof_count()));
+  std::unique_ptr<full::HarnessSimulation> whole;
+  std::unique_ptr<full::SplitHarnessSimulation> parts;
+  std::vector<NewtonTrace> traces(split ? warp_columns(c).size() : 1);
+  if (split) {
+    parts = std::make_unique<full::SplitHarnessSimulation>(c, settings);
+    if (o.trace_newton)
+      for (int k = 0; k < parts->parts(); ++k)
+        parts->set_trace(k, std::ref(traces[k]));
+  } else {
+    if (o.trace_newton) settings.newton.trace = std::ref(traces[0]);
+    whole = std::make_unique<full::HarnessSimulation>(c, layout, settings);
+  }
+  const int dofs = split ? parts->dof_count() : whole->model().dof_count();
+  if (ck && ck->dofs != dofs)
+    throw InputError(
+        o.resume + "/" + kCheckpointName, 0, "--resume",
+        "the checkpoint has " + std::to_string(ck->dofs) + " DOFs, this case builds " + std::to_string(dofs));
   fs::create_directories(o.out_dir);
   const fs::path out(o.out_dir);
-  if (o.trace_newton) trace.open(out / "newton-trace.tsv", sim.model());
+  if (o.trace_newton) {
+    if (!split) traces[0].open(out / "newton-trace.tsv", whole->model());
+    for (int k = 0; split && k < parts->parts(); ++k)
+      traces[k].open(out / ("newton-trace-column-" + std::to_string(parts->column(k) + 1) + ".tsv"),
+                     parts->part(k).model());
+  }
 
   std::vector<full::StepRecord> steps;
   if (ck) {
     steps = ck->records;
-    sim.resume_from(ck->state);
+    if (split)
+      parts->resume_from(ck->state);
+    else
+      whole->resume_from(ck->state);
     // A kill during an atomic write leaves its temporary behind (the result itself is intact).
     remove_stale_temporaries(out);
     remove_stale_temporaries(out / "vtu");
   }
-  const int planned = sim.planned_steps();
+  const int planned = split ? parts->planned_steps() : whole->planned_steps();
   const int first_step = steps.empty() ? 0 : steps.back().step;
   // ParaView series: every vtu_every-th step and the last one (kept aside until a later step
   // replaces it, so that a run that stops still ends its series on its last converged step). A
@@ -263,7 +287,8 @@ int run_simulate(const SimulateOptions& opt) {
     steps.push_back(s);
     if (o.vtu_every > 0) {
       const auto tv = SteadyClock::now();
-      results::PolylineMesh mesh = full::harness_mesh(sim, layout, s.step, s.pick);
+      results::PolylineMesh mesh = split ? full::harness_mesh(*parts, s.step, s.pick)
+                                         : full::harness_mesh(*whole, layout, s.step, s.pick);
       if (s.step % o.vtu_every == 0 || s.step == planned) {
         append_to_series(series, s.step, s.step, mesh);
         unsaved.reset();
@@ -292,7 +317,7 @@ int run_simulate(const SimulateOptions& opt) {
                                 .card_hash = card_hash,
                                 .first_pick = o.first_pick,
                                 .last_pick = o.last_pick,
-                                .dofs = sim.model().dof_count(),
+                                .dofs = dofs,
                                 .state = state,
                                 .records = steps};
     write_file_atomically(out / kCheckpointName, full::encode_checkpoint(now));
@@ -300,7 +325,11 @@ int run_simulate(const SimulateOptions& opt) {
     partial.failure = "running: checkpoint after step " + std::to_string(state.step_counter);
     write_results(out, efforts_csv(steps), summary_json(c, steps, partial, settings.blocked_tolerance));
   };
-  const full::RunReport rep = sim.run(on_step, on_state, o.checkpoint_every);
+  if (split && !o.quiet && !ck)
+    std::fprintf(stderr, "%s: %d warp columns solved side by side, %d DOFs in all (--no-split: one model)\n",
+                 c.name.c_str(), parts->parts(), dofs);
+  const full::RunReport rep = split ? parts->run(on_step, on_state, o.checkpoint_every)
+                                    : whole->run(on_step, on_state, o.checkpoint_every);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   if (unsaved) append_to_series(series, unsaved_step, unsaved_step, *unsaved);
   const auto tr = SteadyClock::now();
@@ -351,6 +380,9 @@ void add_simulate_command(CLI::App& app, int* status) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sim->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  sim->add_flag("--no-split", o->no_split,
+                "solve a case of several warp columns as one model (default: one model per column, side by "
+                "side, checked for contact between columns at every step)");
   sim->add_flag("--trace-newton", o->trace_newton,
                 "write DIR/newton-trace.tsv: every Newton iterate's residual, where it is largest, and "
                 "the largest correction (diagnosing a run that stops)");

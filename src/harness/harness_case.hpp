@@ -99,8 +99,12 @@ struct HarnessCase {
   ShedSpec shed;
   std::string loom_card_path;  ///< as written in the case, resolved against the case's folder
   LoomCard card;
+  /// Printed number of heddle i in names and messages (empty: i + 1). A case cut out of a larger
+  /// one (column_case) keeps the numbers of the larger case.
+  std::vector<int> heddle_numbers;
 
   int heddle_count() const { return static_cast<int>(heddles.size()); }
+  int heddle_number(int i) const { return heddle_numbers.empty() ? i + 1 : heddle_numbers[i]; }
 };
 
 }  // namespace heddle

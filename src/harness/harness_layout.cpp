@@ -54,6 +54,35 @@ double column_y(const HarnessCase& c, int column) {
   return column * c.yarn.column_pitch;
 }
 
+std::vector<int> warp_columns(const HarnessCase& c) {
+  std::vector<int> columns;
+  for (const HeddleAssignment& h : c.heddles)
+    columns.push_back(h.column);
+  std::sort(columns.begin(), columns.end());
+  columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  return columns;
+}
+
+HarnessCase column_case(const HarnessCase& c, int column, std::vector<int>* heddles) {
+  HarnessCase sub = c;
+  sub.heddles.clear(), sub.heddle_numbers.clear();
+  std::vector<int> kept;
+  for (int k = 0; k < c.heddle_count(); ++k)
+    if (c.heddles[k].column == column) {
+      kept.push_back(k);
+      sub.heddles.push_back(c.heddles[k]);
+      sub.heddle_numbers.push_back(c.heddle_number(k));
+    }
+  for (std::vector<int>& row : sub.card.rows) {
+    std::vector<int> cut;
+    for (int k : kept)
+      cut.push_back(k < static_cast<int>(row.size()) ? row[k] : 0);
+    row = std::move(cut);
+  }
+  if (heddles) *heddles = std::move(kept);
+  return sub;
+}
+
 namespace {
 
 using Eigen::Vector3d;
@@ -153,7 +182,7 @@ HarnessLayout build_layout(const HarnessCase& c) {
 
   for (int k = 0; k < c.heddle_count(); ++k) {
     const BoardHole& hole = c.holes[c.heddles[k].hole];
-    const std::string tag = "heddle " + std::to_string(k + 1);
+    const std::string tag = "heddle " + std::to_string(c.heddle_number(k));
     const Vector3d C(hole.x, hole.y, z_start[k]);
     LayoutHeddle lh;
     lh.eyelet_start = C;
@@ -227,7 +256,7 @@ HarnessLayout build_layout(const HarnessCase& c) {
     if (beside > b - hs.ring.radius - c.yarn.section.radius)
       throw InputError(
           c.file, 0, "heddle.eyelet_width",
-          "yarn " + std::to_string(k + 1) +
+          "yarn " + std::to_string(c.heddle_number(k)) +
               " shares its hole line with other heddles and cannot start beside them inside its eyelet: "
               "widen the eyelet or move the holes");
     const double toward = column_y(c, c.heddles[k].column) - hole.y;
@@ -246,7 +275,7 @@ HarnessLayout build_layout(const HarnessCase& c) {
     ly.fabric_nominal = Vector3d(0, column_y(c, as.column), fabric_z(c, as.layer));
     ly.letoff_nominal = Vector3d(L, column_y(c, as.column), letoff_z(c, as.layer));
     ly.beam =
-        add_beam(h, "yarn " + std::to_string(k + 1), PartKind::yarn, -1, k, c.yarn.section,
+        add_beam(h, "yarn " + std::to_string(c.heddle_number(k)), PartKind::yarn, -1, k, c.yarn.section,
                  yarn_points(c.yarn, near_element_size(c), ly.fabric_start, ly.letoff_start,
                              x_lo - near_margin, x_hi + near_margin, hole.x, 4 * (b + c.yarn.section.radius)),
                  ez);
@@ -273,10 +302,10 @@ HarnessLayout build_layout(const HarnessCase& c) {
       const double dz = p.z() - hk.eyelet_start.z();
       if (std::abs(dz) < z_u + reach_y - b)
         throw InputError(c.file, 0, "heddles",
-                         "in the starting configuration yarn " + std::to_string(j + 1) +
-                             " would pass through the eyelet of heddle " + std::to_string(k + 1) +
-                             " (height difference " + std::to_string(dz * 1e3) +
-                             " mm): separate their layers or board holes");
+                         "in the starting configuration yarn " + std::to_string(c.heddle_number(j)) +
+                             " would pass through the eyelet of heddle " +
+                             std::to_string(c.heddle_number(k)) + " (height difference " +
+                             std::to_string(dz * 1e3) + " mm): separate their layers or board holes");
       double side = dy;
       if (std::abs(dy) < 1e-12) side = column_y(c, c.heddles[j].column) - hk.eyelet_start.y();
       if (std::abs(side) < 1e-12) side = 1;  // straight above or below: any side, +y by convention

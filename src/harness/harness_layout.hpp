@@ -94,4 +94,12 @@ double letoff_z(const HarnessCase& c, int layer);
 /// y of the yarn ends of warp `column`.
 double column_y(const HarnessCase& c, int column);
 
+/// The warp columns the case's heddles carry, ascending.
+std::vector<int> warp_columns(const HarnessCase& c);
+/// The case cut down to the heddles of warp `column` (in their order) and their yarns: the same
+/// board (all holes, so the yarns are meshed as in the whole case), the card's columns of those
+/// heddles, and heddle_numbers keeping the whole case's numbers. `heddles` (if not null) receives
+/// their indices in c.
+HarnessCase column_case(const HarnessCase& c, int column, std::vector<int>* heddles = nullptr);
+
 }  // namespace heddle

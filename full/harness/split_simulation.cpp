@@ -1,0 +1,292 @@
+#include "full/harness/split_simulation.hpp"
+
+#include <algorithm>
+#include <barrier>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace heddle::full {
+
+namespace {
+
+using Eigen::Vector3d;
+
+Vector3d node_position(const Eigen::VectorXd& x, int n) {
+  return x.segment<3>(BeamModel::dof(n, 0));
+}
+
+/// Closest points of segments [p0, p1] and [q0, q1]: parameters s, t in [0, 1] minimizing
+/// |p(s) − q(t)|, by the stationarity conditions clamped to the square (edges tried in turn when
+/// the free minimum lies outside; parallel segments handled by fixing s = 0 first).
+std::pair<double, double> closest_parameters(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
+                                             const Vector3d& q1) {
+  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  if (a <= 0 && e <= 0) return {0, 0};
+  if (a <= 0) return {0, std::clamp(f / e, 0.0, 1.0)};
+  const double c = d1.dot(r);
+  if (e <= 0) return {std::clamp(-c / a, 0.0, 1.0), 0};
+  const double b = d1.dot(d2), denom = a * e - b * b;
+  double s = denom > 1e-14 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  double t = (b * s + f) / e;
+  if (t < 0)
+    t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+  else if (t > 1)
+    t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+  return {s, t};
+}
+
+struct Box {
+  Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Vector3d hi = Vector3d::Constant(-std::numeric_limits<double>::infinity());
+  void add(const Vector3d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
+  bool near(const Box& o, double d) const {
+    return (lo.array() - d <= o.hi.array()).all() && (o.lo.array() - d <= hi.array()).all();
+  }
+};
+
+}  // namespace
+
+PartClearance part_clearance(const std::vector<const BeamModel*>& models,
+                             const std::vector<const Eigen::VectorXd*>& states, double within) {
+  struct BeamView {
+    int part;
+    const Beam* beam;
+    double radius;
+    Box box;
+  };
+  std::vector<BeamView> beams;
+  for (std::size_t p = 0; p < models.size(); ++p)
+    for (const Beam& b : models[p]->beams()) {
+      BeamView v{static_cast<int>(p), &b, models[p]->properties()[b.property].section.outer_radius(), {}};
+      for (int n : b.nodes)
+        v.box.add(node_position(*states[p], n));
+      beams.push_back(v);
+    }
+  PartClearance best{.distance = within, .beam_a = {}, .beam_b = {}};
+  for (std::size_t i = 0; i < beams.size(); ++i)
+    for (std::size_t j = i + 1; j < beams.size(); ++j) {
+      const BeamView &A = beams[i], &B = beams[j];
+      if (A.part == B.part || !A.box.near(B.box, A.radius + B.radius + best.distance)) continue;
+      const Eigen::VectorXd &xa = *states[A.part], &xb = *states[B.part];
+      for (std::size_t m = 0; m + 1 < A.beam->nodes.size(); ++m) {
+        const Vector3d p0 = node_position(xa, A.beam->nodes[m]), p1 = node_position(xa, A.beam->nodes[m + 1]);
+        Box sa;
+        sa.add(p0), sa.add(p1);
+        if (!sa.near(B.box, A.radius + B.radius + best.distance)) continue;
+        for (std::size_t n = 0; n + 1 < B.beam->nodes.size(); ++n) {
+          const Vector3d q0 = node_position(xb, B.beam->nodes[n]),
+                         q1 = node_position(xb, B.beam->nodes[n + 1]);
+          Box sb;
+          sb.add(q0), sb.add(q1);
+          if (!sa.near(sb, A.radius + B.radius + best.distance)) continue;
+          const auto [s, t] = closest_parameters(p0, p1, q0, q1);
+          const Vector3d pa = p0 + s * (p1 - p0), pb = q0 + t * (q1 - q0);
+          const double d = (pb - pa).norm() - A.radius - B.radius;
+          if (d < best.distance) best = {d, A.beam->name, B.beam->name, 0.5 * (pa + pb)};
+        }
+      }
+    }
+  return best;
+}
+
+SplitHarnessSimulation::SplitHarnessSimulation(const HarnessCase& c, HarnessRunSettings settings) : case_(c) {
+  for (int column : warp_columns(c)) {
+    auto part = std::make_unique<Part>();
+    part->column = column;
+    part->c = column_case(c, column, &part->heddles);
+    part->layout = build_layout(part->c);
+    part->settings = settings;
+    part->settings.newton.trace = {};
+    parts_.push_back(std::move(part));
+  }
+  if (parts_.empty()) throw std::invalid_argument("SplitHarnessSimulation: the case has no heddles");
+  for (auto& p : parts_)
+    p->sim = std::make_unique<HarnessSimulation>(p->c, p->layout, p->settings);
+}
+
+SplitHarnessSimulation::~SplitHarnessSimulation() = default;
+
+void SplitHarnessSimulation::set_trace(
+    int part, std::function<void(int, const Eigen::VectorXd&, const Eigen::VectorXd&)> trace) {
+  Part& p = *parts_.at(part);
+  p.settings.newton.trace = std::move(trace);
+  p.sim = std::make_unique<HarnessSimulation>(p.c, p.layout, p.settings);
+}
+
+int SplitHarnessSimulation::dof_count() const {
+  int n = 0;
+  for (const auto& p : parts_)
+    n += p->sim->model().dof_count();
+  return n;
+}
+
+void SplitHarnessSimulation::resume_from(const SimulationState& state) {
+  if (state.parts.size() != parts_.size())
+    throw std::invalid_argument("resume: the state has " + std::to_string(state.parts.size()) +
+                                " parts, this split " + std::to_string(parts_.size()) + " columns");
+  for (std::size_t k = 0; k < parts_.size(); ++k)
+    parts_[k]->sim->resume_from(state.parts[k]);
+  resumed_seconds_ = state.report.seconds;
+  min_clearance_ = state.report.column_clearance >= 0 ? state.report.column_clearance : kClearanceWithin;
+}
+
+RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCallback& on_state,
+                                      int state_every) {
+  const auto t0 = SteadyClock::now();
+  const int n = parts();
+  const int nh = case_.heddle_count();
+  std::vector<StepRecord> records(n);
+  std::vector<SimulationState> states(n);
+  std::vector<RunReport> reports(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::string check_failure;
+  std::exception_ptr callback_error;
+  bool stopping = false;  // read and written only in the barrier's completion and after the join
+  std::mutex failing;     // guards `stopping` against the threads that end early
+  auto stop_all = [&] {
+    for (auto& p : parts_)
+      p->sim->request_stop();
+  };
+  auto last_merge = SteadyClock::now();
+  int merged_step = -1;
+
+  // Runs on one thread once every part still running has recorded the same step.
+  auto merge = [&]() noexcept {
+    std::lock_guard<std::mutex> lock(failing);
+    // A thread that ends (its last step done, or failed) drops out of the barrier, which counts as
+    // arriving: a phase can then complete with no new step, and is skipped.
+    if (stopping || records.front().step <= merged_step) return;
+    for (const StepRecord& r : records)
+      if (r.step != records.front().step) return;
+    merged_step = records.front().step;
+    try {
+      StepRecord m;
+      const StepRecord& r0 = records.front();
+      m.step = r0.step, m.pick = r0.pick, m.step_in_stage = r0.step_in_stage, m.stage_steps = r0.stage_steps;
+      m.target.assign(nh, 0), m.z_top.assign(nh, 0), m.force.assign(nh, 0), m.eyelet_error.assign(nh, 0);
+      for (int k = 0; k < n; ++k) {
+        const StepRecord& r = records[k];
+        for (std::size_t i = 0; i < parts_[k]->heddles.size(); ++i) {
+          const int g = parts_[k]->heddles[i];
+          m.target[g] = r.target[i], m.z_top[g] = r.z_top[i], m.force[g] = r.force[i];
+          m.eyelet_error[g] = r.eyelet_error[i];
+        }
+        m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
+        m.relaxed += r.relaxed;
+      }
+      m.seconds = seconds_since(last_merge);
+      last_merge = SteadyClock::now();
+
+      std::vector<const BeamModel*> models;
+      std::vector<const Eigen::VectorXd*> xs;
+      for (const auto& p : parts_)
+        models.push_back(&p->sim->model()), xs.push_back(&p->sim->state());
+      const PartClearance gap = part_clearance(models, xs, kClearanceWithin);
+      min_clearance_ = std::min(min_clearance_, gap.distance);
+      if (gap.distance <= 0) {
+        std::ostringstream msg;
+        msg << "step " << m.step << ": " << gap.beam_a << " and " << gap.beam_b
+            << " of different warp columns touch (surface distance " << gap.distance * 1e3 << " mm at x "
+            << gap.point.x() * 1e3 << ", y " << gap.point.y() * 1e3 << ", z " << gap.point.z() * 1e3
+            << " mm): the columns are no longer independent; run the whole model (--no-split)";
+        check_failure = msg.str();
+        stopping = true;
+        stop_all();
+        return;
+      }
+      if (on_step) on_step(m);
+      if (on_state && state_every > 0 && m.step % state_every == 0) {
+        SimulationState s;
+        s.stage = states.front().stage, s.step_in_stage = states.front().step_in_stage;
+        s.step_counter = states.front().step_counter;
+        for (const SimulationState& p : states) {
+          const RunReport& r = p.report;
+          s.report.steps = r.steps;
+          s.report.iterations += r.iterations, s.report.cutbacks += r.cutbacks;
+          s.report.relaxed_solves += r.relaxed_solves;
+          s.report.assembly_seconds += r.assembly_seconds, s.report.contact_seconds += r.contact_seconds;
+          s.report.factorization_seconds += r.factorization_seconds;
+          s.report.analyses += r.analyses, s.report.factorizations += r.factorizations;
+          s.report.krylov_iterations += r.krylov_iterations, s.report.lu_fallbacks += r.lu_fallbacks;
+          s.report.analyze_seconds += r.analyze_seconds, s.report.factorize_seconds += r.factorize_seconds;
+          s.report.solve_seconds += r.solve_seconds;
+          s.report.dofs += static_cast<int>(p.x.size());
+        }
+        s.report.seconds = resumed_seconds_ + seconds_since(t0);
+        s.report.column_clearance = min_clearance_;
+        s.parts = states;
+        on_state(s);
+      }
+    } catch (...) {
+      callback_error = std::current_exception();
+      stopping = true;
+      stop_all();
+    }
+  };
+  std::barrier sync(n, merge);
+
+  std::vector<std::thread> threads;
+  for (int k = 0; k < n; ++k)
+    threads.emplace_back([&, k] {
+      try {
+        reports[k] = parts_[k]->sim->run([&](const StepRecord& r) { records[k] = r; },
+                                         [&](const SimulationState& s) {
+                                           states[k] = s;
+                                           sync.arrive_and_wait();
+                                         },
+                                         1);
+      } catch (...) {
+        errors[k] = std::current_exception();
+        reports[k].completed = false;
+      }
+      if (!reports[k].completed) {
+        std::lock_guard<std::mutex> lock(failing);
+        stopping = true;
+        stop_all();
+      }
+      sync.arrive_and_drop();
+    });
+  for (std::thread& t : threads)
+    t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (callback_error) std::rethrow_exception(callback_error);
+
+  RunReport rep;
+  rep.completed = check_failure.empty();
+  rep.failure = check_failure;
+  for (int k = 0; k < n; ++k) {
+    const RunReport& r = reports[k];
+    rep.completed = rep.completed && r.completed;
+    // The part that failed first says why; the others only stopped because of it.
+    if (!r.completed && rep.failure.empty() && r.failure != "stopped") {
+      std::ostringstream msg;
+      msg << "warp column " << parts_[k]->column + 1 << " (heddles";
+      for (int g : parts_[k]->heddles)
+        msg << ' ' << case_.heddle_number(g);
+      msg << "): " << r.failure;
+      rep.failure = msg.str();
+    }
+    rep.steps = k == 0 ? r.steps : std::min(rep.steps, r.steps);
+    rep.iterations += r.iterations, rep.cutbacks += r.cutbacks, rep.relaxed_solves += r.relaxed_solves;
+    rep.assembly_seconds += r.assembly_seconds, rep.contact_seconds += r.contact_seconds;
+    rep.factorization_seconds += r.factorization_seconds;
+    rep.analyses += r.analyses, rep.factorizations += r.factorizations;
+    rep.krylov_iterations += r.krylov_iterations, rep.lu_fallbacks += r.lu_fallbacks;
+    rep.analyze_seconds += r.analyze_seconds, rep.factorize_seconds += r.factorize_seconds;
+    rep.solve_seconds += r.solve_seconds;
+    rep.dofs += r.dofs;
+  }
+  if (!rep.completed && rep.failure.empty()) rep.failure = "stopped";
+  rep.seconds = resumed_seconds_ + seconds_since(t0);
+  rep.column_clearance = min_clearance_;
+  return rep;
+}
+
+}  // namespace heddle::full

@@ -1,0 +1,109 @@
+// A harness run split by warp column (full/harness/split_simulation.hpp): the clearance between
+// parts against closed forms, the column cases, and a split run against the whole model.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "full/harness/harness_vtu.hpp"
+#include "full/harness/split_simulation.hpp"
+#include "src/harness/case_reader.hpp"
+#include "src/harness/loom_card.hpp"
+
+using namespace heddle;
+using namespace heddle::full;
+
+namespace {
+const std::filesystem::path kTestCases =
+    std::filesystem::path(__FILE__).parent_path().parent_path() / "cases";
+
+// One straight beam of radius r from a to b in its own model.
+BeamModel rod(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const std::string& name) {
+  BeamModel m;
+  const int p = m.add_property(name, SectionMoments::circle(r), {.young = 2e11, .poisson = 0.3});
+  m.add_straight_beam(name, a, b, Eigen::Vector3d(0, 0, 1).cross(b - a).normalized(), 4, p);
+  return m;
+}
+}  // namespace
+
+TEST_CASE("part clearance: parallel and crossing rods against closed forms", "[full][split]") {
+  const double r1 = 0.25e-3, r2 = 0.5e-3;
+  // Parallel along x, 3 mm apart in y, the second shifted along x: distance 3 mm − r1 − r2.
+  const BeamModel a = rod({0, 0, 0}, {0.1, 0, 0}, r1, "rod a");
+  const BeamModel b = rod({0.05, 3e-3, 0}, {0.2, 3e-3, 0}, r2, "yarn b");
+  const Eigen::VectorXd &xa = a.reference(), &xb = b.reference();
+  const PartClearance c = part_clearance({&a, &b}, {&xa, &xb}, 5e-3);
+  CHECK(c.distance == Approx(3e-3 - r1 - r2).epsilon(1e-12));
+  CHECK(((c.beam_a == "rod a" && c.beam_b == "yarn b") || (c.beam_a == "yarn b" && c.beam_b == "rod a")));
+  CHECK(c.point.y() == Approx(1.5e-3).epsilon(1e-12));
+  // Crossing at right angles, axes 0.6 mm apart in z: they overlap by r1 + r2 − 0.6 mm = 0.15 mm.
+  const BeamModel d = rod({0.03, -0.05, 0.6e-3}, {0.03, 0.05, 0.6e-3}, r2, "yarn d");
+  const Eigen::VectorXd& xd = d.reference();
+  const PartClearance e = part_clearance({&a, &d}, {&xa, &xd}, 5e-3);
+  CHECK(e.distance == Approx(0.6e-3 - r1 - r2).epsilon(1e-9));
+  CHECK(e.point.x() == Approx(0.03).epsilon(1e-12));
+  // Farther than `within`: reported as `within`, with no names.
+  const BeamModel f = rod({0, 0.02, 0}, {0.1, 0.02, 0}, r1, "far");
+  const Eigen::VectorXd& xf = f.reference();
+  const PartClearance g = part_clearance({&a, &f}, {&xa, &xf}, 5e-3);
+  CHECK(g.distance == 5e-3);
+  CHECK(g.beam_a.empty());
+  // Beams of one part are never compared.
+  CHECK(part_clearance({&a}, {&xa}, 5e-3).distance == 5e-3);
+}
+
+TEST_CASE("column cases keep the board, the numbers and their columns of the card", "[full][split]") {
+  HarnessCase c = read_case(kTestCases / "tiny-pair" / "case.toml");
+  c.card = read_loom_card(kTestCases / "tiny-pair" / "loom-card.csv");
+  REQUIRE(warp_columns(c).size() == 2);
+  for (int column : warp_columns(c)) {
+    std::vector<int> kept;
+    const HarnessCase sub = column_case(c, column, &kept);
+    REQUIRE(sub.heddle_count() == static_cast<int>(kept.size()));
+    CHECK(sub.holes.size() == c.holes.size());
+    for (int i = 0; i < sub.heddle_count(); ++i) {
+      CHECK(sub.heddles[i].column == column);
+      CHECK(sub.heddle_number(i) == kept[i] + 1);
+      for (int pick = 0; pick < c.card.picks(); ++pick)
+        CHECK(sub.card.rows[pick][i] == c.card.rows[pick][kept[i]]);
+    }
+    // The yarns are meshed as in the whole case: same node points.
+    const HarnessLayout whole = build_layout(c), part = build_layout(sub);
+    for (int i = 0; i < sub.heddle_count(); ++i)
+      CHECK(part.beams[part.yarns[i].beam].points == whole.beams[whole.yarns[kept[i]].beam].points);
+  }
+}
+
+TEST_CASE("a split run gives the whole model's heddle forces", "[full][split][harness]") {
+  HarnessCase c = read_case(kTestCases / "tiny-pair" / "case.toml");
+  c.card = read_loom_card(kTestCases / "tiny-pair" / "loom-card.csv");
+  const HarnessLayout layout = build_layout(c);
+  std::vector<StepRecord> whole_steps, split_steps;
+  HarnessSimulation whole(c, layout, {});
+  const RunReport w = whole.run([&](const StepRecord& s) { whole_steps.push_back(s); });
+  SplitHarnessSimulation split(c, {});
+  REQUIRE(split.parts() == 2);
+  CHECK(split.dof_count() == whole.model().dof_count());
+  const RunReport s = split.run([&](const StepRecord& r) { split_steps.push_back(r); });
+  REQUIRE(w.completed);
+  REQUIRE(s.completed);
+  REQUIRE(split_steps.size() == whole_steps.size());
+  // Both runs stop each step anywhere within the Newton criterion (1e-5 of a force scale of about
+  // 2 N), and friction makes the path matter: 1e-4 N is five times that criterion.
+  double largest = 0;
+  for (std::size_t i = 0; i < whole_steps.size(); ++i) {
+    CHECK(split_steps[i].step == whole_steps[i].step);
+    CHECK(split_steps[i].target == whole_steps[i].target);
+    CHECK(split_steps[i].z_top == whole_steps[i].z_top);
+    for (int k = 0; k < c.heddle_count(); ++k)
+      largest = std::max(largest, std::abs(split_steps[i].force[k] - whole_steps[i].force[k]));
+  }
+  CHECK(largest < 1e-4);
+  CHECK(s.column_clearance > 0);
+  CHECK(w.column_clearance == -1);
+  // The whole harness's mesh: every beam once, heddles and yarns numbered as in the whole case.
+  const results::PolylineMesh m = harness_mesh(split, 8, 3);
+  CHECK(m.lines.size() == layout.beams.size());
+  CHECK(m.points.size() == static_cast<std::size_t>(whole.model().node_count()));
+  CHECK_NOTHROW(results::vtu_document(m));
+}
