@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "full/harness/harness_checkpoint.hpp"
 #include "full/harness/harness_vtu.hpp"
 #include "full/harness/split_simulation.hpp"
 #include "src/harness/case_reader.hpp"
@@ -106,4 +107,38 @@ TEST_CASE("a split run gives the whole model's heddle forces", "[full][split][ha
   CHECK(m.lines.size() == layout.beams.size());
   CHECK(m.points.size() == static_cast<std::size_t>(whole.model().node_count()));
   CHECK_NOTHROW(results::vtu_document(m));
+}
+
+TEST_CASE("a split run resumed from its state repeats the rest bit for bit", "[full][split][harness]") {
+  HarnessCase c = read_case(kTestCases / "tiny-pair" / "case.toml");
+  c.card = read_loom_card(kTestCases / "tiny-pair" / "loom-card.csv");
+  std::vector<StepRecord> first, second;
+  SimulationState at4;
+  SplitHarnessSimulation a(c, {});
+  const RunReport ra = a.run([&](const StepRecord& s) { first.push_back(s); },
+                             [&](const SimulationState& s) {
+                               if (s.step_counter == 4) at4 = s;
+                             },
+                             2);
+  REQUIRE(ra.completed);
+  REQUIRE(at4.parts.size() == 2);
+  // The state round-trips through a checkpoint's bytes as well.
+  HarnessCheckpoint ck;
+  ck.dofs = a.dof_count(), ck.state = at4;
+  const SimulationState back = decode_checkpoint(encode_checkpoint(ck), "t.bin").state;
+  SplitHarnessSimulation b(c, {});
+  b.resume_from(back);
+  const RunReport rb = b.run([&](const StepRecord& s) { second.push_back(s); });
+  REQUIRE(rb.completed);
+  REQUIRE(second.size() == first.size() - 4);
+  for (std::size_t i = 0; i < second.size(); ++i) {
+    CHECK(second[i].step == first[i + 4].step);
+    CHECK(second[i].force == first[i + 4].force);
+    CHECK(second[i].z_top == first[i + 4].z_top);
+  }
+  CHECK(rb.iterations == ra.iterations);
+  SplitHarnessSimulation wrong(c, {});
+  SimulationState one_part = at4;
+  one_part.parts.pop_back();
+  CHECK_THROWS_AS(wrong.resume_from(one_part), std::invalid_argument);
 }
