@@ -54,39 +54,52 @@ struct Box {
 
 PartClearance part_clearance(const std::vector<const BeamModel*>& models,
                              const std::vector<const Eigen::VectorXd*>& states, double within) {
+  // Each beam's node-to-node segments with their boxes, sorted by the boxes' lower x: the pairs
+  // of segments whose boxes come within reach along x are then a window found by bisection.
+  struct Segment {
+    Vector3d a, b;
+    Box box;
+  };
   struct BeamView {
     int part;
     const Beam* beam;
     double radius;
     Box box;
+    std::vector<Segment> segments;  // by box.lo.x
+    double longest_x = 0;           // largest extent of a segment's box along x
   };
   std::vector<BeamView> beams;
   for (std::size_t p = 0; p < models.size(); ++p)
     for (const Beam& b : models[p]->beams()) {
-      BeamView v{static_cast<int>(p), &b, models[p]->properties()[b.property].section.outer_radius(), {}};
-      for (int n : b.nodes)
-        v.box.add(node_position(*states[p], n));
-      beams.push_back(v);
+      BeamView v{static_cast<int>(p), &b, models[p]->properties()[b.property].section.outer_radius(), {}, {}};
+      for (std::size_t m = 0; m + 1 < b.nodes.size(); ++m) {
+        Segment sg{node_position(*states[p], b.nodes[m]), node_position(*states[p], b.nodes[m + 1]), {}};
+        sg.box.add(sg.a), sg.box.add(sg.b);
+        v.box.add(sg.a), v.box.add(sg.b);
+        v.longest_x = std::max(v.longest_x, sg.box.hi.x() - sg.box.lo.x());
+        v.segments.push_back(sg);
+      }
+      std::sort(v.segments.begin(), v.segments.end(),
+                [](const Segment& l, const Segment& r) { return l.box.lo.x() < r.box.lo.x(); });
+      beams.push_back(std::move(v));
     }
   PartClearance best{.distance = within, .beam_a = {}, .beam_b = {}};
   for (std::size_t i = 0; i < beams.size(); ++i)
     for (std::size_t j = i + 1; j < beams.size(); ++j) {
       const BeamView &A = beams[i], &B = beams[j];
       if (A.part == B.part || !A.box.near(B.box, A.radius + B.radius + best.distance)) continue;
-      const Eigen::VectorXd &xa = *states[A.part], &xb = *states[B.part];
-      for (std::size_t m = 0; m + 1 < A.beam->nodes.size(); ++m) {
-        const Vector3d p0 = node_position(xa, A.beam->nodes[m]), p1 = node_position(xa, A.beam->nodes[m + 1]);
-        Box sa;
-        sa.add(p0), sa.add(p1);
-        if (!sa.near(B.box, A.radius + B.radius + best.distance)) continue;
-        for (std::size_t n = 0; n + 1 < B.beam->nodes.size(); ++n) {
-          const Vector3d q0 = node_position(xb, B.beam->nodes[n]),
-                         q1 = node_position(xb, B.beam->nodes[n + 1]);
-          Box sb;
-          sb.add(q0), sb.add(q1);
-          if (!sa.near(sb, A.radius + B.radius + best.distance)) continue;
-          const auto [s, t] = closest_parameters(p0, p1, q0, q1);
-          const Vector3d pa = p0 + s * (p1 - p0), pb = q0 + t * (q1 - q0);
+      for (const Segment& sa : A.segments) {
+        const double reach = A.radius + B.radius + best.distance;
+        if (!sa.box.near(B.box, reach)) continue;
+        // B's segments whose box can reach sa's along x: lo.x in [sa.lo.x - reach - longest, sa.hi.x +
+        // reach].
+        auto first =
+            std::lower_bound(B.segments.begin(), B.segments.end(), sa.box.lo.x() - reach - B.longest_x,
+                             [](const Segment& g, double x) { return g.box.lo.x() < x; });
+        for (auto sb = first; sb != B.segments.end() && sb->box.lo.x() <= sa.box.hi.x() + reach; ++sb) {
+          if (!sa.box.near(sb->box, A.radius + B.radius + best.distance)) continue;
+          const auto [s, t] = closest_parameters(sa.a, sa.b, sb->a, sb->b);
+          const Vector3d pa = sa.a + s * (sa.b - sa.a), pb = sb->a + t * (sb->b - sb->a);
           const double d = (pb - pa).norm() - A.radius - B.radius;
           if (d < best.distance) best = {d, A.beam->name, B.beam->name, 0.5 * (pa + pb)};
         }
