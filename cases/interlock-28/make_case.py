@@ -4,14 +4,14 @@
 8 warp columns alternating 4 and 3 layers (28 heddles, column order: column 1 layers 1-4, column 2
 layers 1-3, ...). Board: one row of holes in depth x per layer, 10 mm apart, centred on the 158 mm
 from the fabric end to the eyelets that the paper's angles give (seed section 6.1); in y, each column's
-heddles alternate between two hole lines 2.25 mm either side of the column's yarn y (8 mm pitch),
+heddles alternate between two hole lines 2.25 mm either side of the column's yarn y (10 mm pitch),
 so that no heddle top is at its yarn's y and layers 1 and 3 (2 and 4) of a column share a hole line:
 their yarns start out through each other's heddles (seed section 5.3.1).
 """
 import pathlib
 
 LAYERS = [4, 3, 4, 3, 4, 3, 4, 3]
-COLUMN_PITCH = 0.008
+COLUMN_PITCH = 0.010
 ROW_PITCH = 0.010
 X_CENTRE = 0.158
 Y_OFFSET = 0.00225
