@@ -8,10 +8,11 @@ namespace heddle::full {
 
 namespace {
 
-/// Within this many node intervals of a beam's end no side is applied to a contact point: there the
-/// closest point sits on the end and the normal turns round it as the other beam goes past (a yarn
-/// sliding from a heddle's rod onto the struts that leave its end), so a side, imposed or
-/// remembered, would be crossed without anything passing through.
+/// Within this many node intervals of a beam's free end no side is applied to a contact point: there
+/// the closest point sits on the end and the normal turns round it as the other beam goes past, so
+/// a side, imposed or remembered, would be crossed without anything passing through. At a joined
+/// end (a heddle's rod going on into its struts) nothing goes round, and the side is kept: without
+/// it a yarn beside the rod slipped into the window between the struts (measured, docs/harness-model.md).
 constexpr double kEndZone = 0.5;
 /// A found normal is flipped onto a side only when it makes more than 120° with it. Measured on
 /// interlock-28's column 1 (pick 1): a yarn sliding up another heddle's rod reached a point where
@@ -20,8 +21,9 @@ constexpr double kEndZone = 0.5;
 /// gaps of −2 mm that clamped the yarn to the rod and dragged the heddle up.
 constexpr double kFlipCosine = 0.5;
 
-bool near_end(const Beam& beam, double p) {
-  return p <= kEndZone || p >= static_cast<double>(beam.nodes.size() - 1) - kEndZone;
+bool near_free_end(const Beam& beam, int index, double p, const std::set<std::pair<int, int>>& joined) {
+  return (p <= kEndZone && !joined.count({index, 0})) ||
+         (p >= static_cast<double>(beam.nodes.size() - 1) - kEndZone && !joined.count({index, 1}));
 }
 
 struct AxisPoint {
@@ -265,7 +267,8 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
           n.normalize();
         }
         bool flipped = false;
-        if (!near_end(A, s.pa) && !near_end(B, s.pb)) {
+        if (!near_free_end(A, z.beam_a, s.pa, settings.joined_ends) &&
+            !near_free_end(B, z.beam_b, s.pb, settings.joined_ends)) {
           Eigen::Vector3d side = Eigen::Vector3d::Zero();  // along which B lies from A; zero: unknown
           const auto key = std::minmax(z.beam_a, z.beam_b);
           if (auto it = sides.find({key.first, key.second}); it != sides.end())

@@ -17,12 +17,14 @@
 /// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
 ///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
 ///    side (starting configurations, seed §5.3.1), and so does a remembered one; neither applies
-///    within half a node interval of a beam's end, where n turns round the end as the other beam
-///    goes past. The particles are the section boundary points facing each other along n.
+///    within half a node interval of a beam's free end, where n turns round the end as the other
+///    beam goes past (a joined end, DetectionSettings::joined_ends, keeps its sides). The particles are the
+///    section boundary points facing each other along n.
 
 #include <Eigen/Core>
 #include <functional>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -40,6 +42,10 @@ struct DetectionSettings {
   /// direction in which b lay from a at the last converged step, or zero when unknown. A normal
   /// pointing against it is flipped (a part moved through another within one correction).
   std::function<Eigen::Vector3d(int beam_a, int beam_b, double pa, double pb)> side_of;
+  /// Beam ends joined to other beams (beam, 0 for its first node, 1 for its last): the end zone of
+  /// step 5 is only at free ends. At a joined end the structure goes on (a heddle's rod into its
+  /// struts), so a point cannot go round it, and a side there is what keeps a yarn out of the frame.
+  std::set<std::pair<int, int>> joined_ends;
 };
 
 /// Imposed sides: for the beam pair (a, b) with a < b, the direction along which b lies from a.

@@ -75,6 +75,12 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
   std::vector<int> owner = heddle_of_beam_;
   const double step_motion = settings_.max_motion_per_solve;
   cs.detection.margin = settings_.contact_margin > 0 ? settings_.contact_margin : 2 * step_motion;
+  if (settings_.sides_at_joined_ends)
+    for (const LayoutJunction& j : layout.junctions)
+      for (const auto& [beam, node] : {std::pair{j.beam_a, j.node_a}, std::pair{j.beam_b, j.node_b}}) {
+        const int last = static_cast<int>(layout.beams[beam].points.size()) - 1;
+        if (node == 0 || node == last) cs.detection.joined_ends.insert({beam, node == 0 ? 0 : 1});
+      }
   // One correction moves no node farther than max_motion_per_solve, half the search margin, so
   // nothing moves past a part it has not been paired with; and the contact term keeps parts that
   // are paired from moving relative to each other by more than their smaller radius (no yarn goes

@@ -79,6 +79,11 @@ struct HarnessRunSettings {
   /// ring flipped between slip one way and slip the other every iterate, the heddle swinging
   /// 0.13 mm along x. From the first iteration, the transition took 3 to 4 times the iterations.
   int friction_secant_after = 8;
+  /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
+  /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
+  /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1
+  /// took 1.7 times the iterations (docs/harness-model.md, fifth session).
+  bool sides_at_joined_ends = false;
   /// Penalty growth per solve at most this factor (the contact term's default is 100). On
   /// interlock-28's column 1 the first solve of pick 2 found yarn 1 0.064 mm deep in heddle 1's
   /// lower ring; raising its penalty 13 times at once gave 290 N of residual and the run stopped.

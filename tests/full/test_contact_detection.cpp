@@ -182,3 +182,30 @@ TEST_CASE("penalty adaptation aims at half the allowed penetration, its growth c
   CHECK_THROWS_WITH(ContactTerm(model, {.max_penalty_growth = 0.5, .detection = {}}),
                     Catch::Contains("max_penalty_growth"));
 }
+
+TEST_CASE("at a beam end joined to another beam the side is kept", "[full][contact_detection]") {
+  // The crossing of the test above, past A's end, with A's end declared joined (a heddle's rod
+  // whose end goes on into its struts): nothing can go round that end, so the imposed side "B
+  // above A" flips the normal there as it does along A.
+  const double R = 1e-3;
+  BeamModel model;
+  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+  model.add_straight_beam("A", {-0.02, 0, 0}, {0, 0, 0}, {0, 0, 1}, 4, p);
+  model.add_straight_beam("B", {0.5 * R, -0.02, -2 * R}, {0.5 * R, 0.02, -2 * R}, {0, 0, 1}, 4, p);
+  for (const bool joined : {false, true}) {
+    DetectionSettings detection;
+    if (joined) detection.joined_ends = {{0, 1}};
+    ContactTerm contact(model, {.detection = detection});
+    contact.impose_side(0, 1, {0, 0, 1});
+    contact.regenerate(model.reference());
+    const auto states = contact.states(model.reference());
+    REQUIRE(states.size() == 1);
+    const ContactState& c = states.front();
+    const double nz = (c.beam_a == 0 ? 1 : -1) * c.normal.z();
+    INFO("A's end joined: " << joined);
+    if (joined)
+      CHECK(nz > 0.9);
+    else
+      CHECK(nz < 0);
+  }
+}
