@@ -67,7 +67,7 @@ class ByteReader {
     const std::uint64_t n = get<std::uint64_t>();
     if (n > (bytes_.size() - at_) / sizeof(T)) fail("a vector longer than the file");
     std::vector<T> v(n);
-    std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));  // an empty v.data() may be null
     at_ += n * sizeof(T);
     return v;
   }
