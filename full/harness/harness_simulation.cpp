@@ -239,6 +239,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       add_timings_to(so_far);
       so_far.contact_seconds = resume_.report.contact_seconds + contact_->regeneration_seconds();
       so_far.seconds = resume_.report.seconds + seconds_since(run_started_);
+      so_far.dofs = model_.dof_count();
       on_state_({.stage = stage_index_,
                  .step_in_stage = s,
                  .step_counter = step_counter_,

@@ -4,11 +4,12 @@
 #include <barrier>
 #include <cmath>
 #include <exception>
-#include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "full/contact/broad_phase.hpp"
 
 namespace heddle::full {
 
@@ -41,70 +42,49 @@ std::pair<double, double> closest_parameters(const Vector3d& p0, const Vector3d&
   return {s, t};
 }
 
-struct Box {
-  Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Vector3d hi = Vector3d::Constant(-std::numeric_limits<double>::infinity());
-  void add(const Vector3d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
-  bool near(const Box& o, double d) const {
-    return (lo.array() - d <= o.hi.array()).all() && (o.lo.array() - d <= hi.array()).all();
-  }
-};
+/// Adds a part's counters and timings to `to`; steps are those of the part (all parts record the
+/// same steps) and seconds are left to the caller (the parts run side by side).
+void add_counters(RunReport& to, const RunReport& r) {
+  to.steps = r.steps;
+  to.iterations += r.iterations, to.cutbacks += r.cutbacks, to.relaxed_solves += r.relaxed_solves;
+  to.assembly_seconds += r.assembly_seconds, to.contact_seconds += r.contact_seconds;
+  to.factorization_seconds += r.factorization_seconds;
+  to.analyses += r.analyses, to.factorizations += r.factorizations;
+  to.krylov_iterations += r.krylov_iterations, to.lu_fallbacks += r.lu_fallbacks;
+  to.analyze_seconds += r.analyze_seconds, to.factorize_seconds += r.factorize_seconds;
+  to.solve_seconds += r.solve_seconds;
+  to.dofs += r.dofs;
+}
 
 }  // namespace
 
 PartClearance part_clearance(const std::vector<const BeamModel*>& models,
                              const std::vector<const Eigen::VectorXd*>& states, double within) {
-  // Each beam's node-to-node segments with their boxes, sorted by the boxes' lower x: the pairs
-  // of segments whose boxes come within reach along x are then a window found by bisection.
-  struct Segment {
-    Vector3d a, b;
-    Box box;
-  };
-  struct BeamView {
-    int part;
-    const Beam* beam;
-    double radius;
-    Box box;
-    std::vector<Segment> segments;  // by box.lo.x
-    double longest_x = 0;           // largest extent of a segment's box along x
-  };
-  std::vector<BeamView> beams;
-  for (std::size_t p = 0; p < models.size(); ++p)
+  // Every node-to-node segment of every part, numbered over all parts; the broad phase (boxes
+  // grown by radius + within / 2) then gives every pair of segments closer than `within`.
+  std::vector<AxisSegment> segments;
+  std::vector<int> part_of;  // per beam, numbered over all parts
+  std::vector<const Beam*> beam_of;
+  for (std::size_t p = 0; p < models.size(); ++p) {
     for (const Beam& b : models[p]->beams()) {
-      BeamView v{static_cast<int>(p), &b, models[p]->properties()[b.property].section.outer_radius(), {}, {}};
-      for (std::size_t m = 0; m + 1 < b.nodes.size(); ++m) {
-        Segment sg{node_position(*states[p], b.nodes[m]), node_position(*states[p], b.nodes[m + 1]), {}};
-        sg.box.add(sg.a), sg.box.add(sg.b);
-        v.box.add(sg.a), v.box.add(sg.b);
-        v.longest_x = std::max(v.longest_x, sg.box.hi.x() - sg.box.lo.x());
-        v.segments.push_back(sg);
-      }
-      std::sort(v.segments.begin(), v.segments.end(),
-                [](const Segment& l, const Segment& r) { return l.box.lo.x() < r.box.lo.x(); });
-      beams.push_back(std::move(v));
+      const int id = static_cast<int>(beam_of.size());
+      const double r = models[p]->properties()[b.property].section.outer_radius();
+      for (std::size_t m = 0; m + 1 < b.nodes.size(); ++m)
+        segments.push_back({node_position(*states[p], b.nodes[m]), node_position(*states[p], b.nodes[m + 1]),
+                            r, id, static_cast<int>(m)});
+      beam_of.push_back(&b), part_of.push_back(static_cast<int>(p));
     }
+  }
   PartClearance best{.distance = within, .beam_a = {}, .beam_b = {}};
-  for (std::size_t i = 0; i < beams.size(); ++i)
-    for (std::size_t j = i + 1; j < beams.size(); ++j) {
-      const BeamView &A = beams[i], &B = beams[j];
-      if (A.part == B.part || !A.box.near(B.box, A.radius + B.radius + best.distance)) continue;
-      for (const Segment& sa : A.segments) {
-        const double reach = A.radius + B.radius + best.distance;
-        if (!sa.box.near(B.box, reach)) continue;
-        // B's segments whose box can reach sa's along x: lo.x in [sa.lo.x - reach - longest, sa.hi.x +
-        // reach].
-        auto first =
-            std::lower_bound(B.segments.begin(), B.segments.end(), sa.box.lo.x() - reach - B.longest_x,
-                             [](const Segment& g, double x) { return g.box.lo.x() < x; });
-        for (auto sb = first; sb != B.segments.end() && sb->box.lo.x() <= sa.box.hi.x() + reach; ++sb) {
-          if (!sa.box.near(sb->box, A.radius + B.radius + best.distance)) continue;
-          const auto [s, t] = closest_parameters(sa.a, sa.b, sb->a, sb->b);
-          const Vector3d pa = sa.a + s * (sa.b - sa.a), pb = sb->a + t * (sb->b - sb->a);
-          const double d = (pb - pa).norm() - A.radius - B.radius;
-          if (d < best.distance) best = {d, A.beam->name, B.beam->name, 0.5 * (pa + pb)};
-        }
-      }
-    }
+  const auto pairs = find_candidate_pairs(segments, {.margin = 0.5 * within},
+                                          [&](int a, int b) { return part_of[a] == part_of[b]; });
+  for (const SegmentPair& pair : pairs) {
+    const AxisSegment &sa = segments[pair.first], &sb = segments[pair.second];
+    const auto [s, t] = closest_parameters(sa.a, sa.b, sb.a, sb.b);
+    const Vector3d pa = sa.a + s * (sa.b - sa.a), pb = sb.a + t * (sb.b - sb.a);
+    const double d = (pb - pa).norm() - sa.radius - sb.radius;
+    if (d < best.distance) best = {d, beam_of[sa.beam]->name, beam_of[sb.beam]->name, 0.5 * (pa + pb)};
+  }
   return best;
 }
 
@@ -160,8 +140,8 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
   std::vector<std::exception_ptr> errors(n);
   std::string check_failure;
   std::exception_ptr callback_error;
-  bool stopping = false;  // read and written only in the barrier's completion and after the join
-  std::mutex failing;     // guards `stopping` against the threads that end early
+  bool stopping = false;  // a part failed, the clearance check stopped the run, or a callback threw
+  std::mutex failing;     // guards `stopping` between the barrier's completion and ending threads
   auto stop_all = [&] {
     for (auto& p : parts_)
       p->sim->request_stop();
@@ -218,19 +198,8 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
         SimulationState s;
         s.stage = states.front().stage, s.step_in_stage = states.front().step_in_stage;
         s.step_counter = states.front().step_counter;
-        for (const SimulationState& p : states) {
-          const RunReport& r = p.report;
-          s.report.steps = r.steps;
-          s.report.iterations += r.iterations, s.report.cutbacks += r.cutbacks;
-          s.report.relaxed_solves += r.relaxed_solves;
-          s.report.assembly_seconds += r.assembly_seconds, s.report.contact_seconds += r.contact_seconds;
-          s.report.factorization_seconds += r.factorization_seconds;
-          s.report.analyses += r.analyses, s.report.factorizations += r.factorizations;
-          s.report.krylov_iterations += r.krylov_iterations, s.report.lu_fallbacks += r.lu_fallbacks;
-          s.report.analyze_seconds += r.analyze_seconds, s.report.factorize_seconds += r.factorize_seconds;
-          s.report.solve_seconds += r.solve_seconds;
-          s.report.dofs += static_cast<int>(p.x.size());
-        }
+        for (const SimulationState& p : states)
+          add_counters(s.report, p.report);
         s.report.seconds = resumed_seconds_ + seconds_since(t0);
         s.report.column_clearance = min_clearance_;
         s.parts = states;
@@ -286,15 +255,9 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
       msg << "): " << r.failure;
       rep.failure = msg.str();
     }
-    rep.steps = k == 0 ? r.steps : std::min(rep.steps, r.steps);
-    rep.iterations += r.iterations, rep.cutbacks += r.cutbacks, rep.relaxed_solves += r.relaxed_solves;
-    rep.assembly_seconds += r.assembly_seconds, rep.contact_seconds += r.contact_seconds;
-    rep.factorization_seconds += r.factorization_seconds;
-    rep.analyses += r.analyses, rep.factorizations += r.factorizations;
-    rep.krylov_iterations += r.krylov_iterations, rep.lu_fallbacks += r.lu_fallbacks;
-    rep.analyze_seconds += r.analyze_seconds, rep.factorize_seconds += r.factorize_seconds;
-    rep.solve_seconds += r.solve_seconds;
-    rep.dofs += r.dofs;
+    const int steps = rep.steps;
+    add_counters(rep, r);
+    rep.steps = k == 0 ? r.steps : std::min(steps, r.steps);
   }
   if (!rep.completed && rep.failure.empty()) rep.failure = "stopped";
   rep.seconds = resumed_seconds_ + seconds_since(t0);
