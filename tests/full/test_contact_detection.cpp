@@ -10,6 +10,18 @@
 
 using namespace heddle::full;
 
+namespace {
+// Two straight steel rods of radius R, A from a0 to a1 and B from b0 to b1, 4 elements each.
+BeamModel two_rods(double R, const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
+                   const Eigen::Vector3d& b1, const Eigen::Vector3d& b_director = Eigen::Vector3d::UnitZ()) {
+  BeamModel model;
+  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
+  model.add_straight_beam("A", a0, a1, {0, 0, 1}, 4, p);
+  model.add_straight_beam("B", b0, b1, b_director, 4, p);
+  return model;
+}
+}  // namespace
+
 TEST_CASE("a yarn lying along a curved ring gets contact points all along the arc",
           "[full][contact_detection]") {
   // Ring: an arc of radius 5 mm (wire radius 0.2 mm) over 120°; yarn: the concentric arc at the
@@ -53,10 +65,7 @@ TEST_CASE("an imposed side orients the normal of an interpenetrating pair", "[fu
   // Rod B crosses rod A with its axis 0.3 R below A's axis: detection alone would push B down; the
   // imposed side (B above A, +z) flips the normal so that B is repelled upwards, a deep penetration.
   const double R = 1e-3;
-  BeamModel model;
-  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
-  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
-  model.add_straight_beam("B", {0, -0.02, -0.3 * R}, {0, 0.02, -0.3 * R}, {0, 0, 1}, 4, p);
+  const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, -0.3 * R}, {0, 0.02, -0.3 * R});
   for (bool imposed : {false, true}) {
     ContactTerm contact(model, {.detection = {}});
     if (imposed) contact.impose_side(0, 1, {0, 0, 1});
@@ -83,10 +92,7 @@ TEST_CASE("contact limits how far two touching parts move relative to each other
   // together is accepted whole; one that drives B 4R into A is cut to the smaller radius R of
   // relative motion; one that moves B along A's axis by 4R is cut the same way (the particles slide).
   const double R = 1e-3;
-  BeamModel model;
-  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
-  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
-  model.add_straight_beam("B", {0, -0.02, 2 * R}, {0, 0.02, 2 * R}, {0, 0, 1}, 4, p);
+  const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, 2 * R}, {0, 0.02, 2 * R});
   ContactTerm contact(model, {.detection = {}});
   contact.regenerate(model.reference());
   REQUIRE(contact.element_count() == 1);
@@ -112,10 +118,8 @@ TEST_CASE("no side is imposed on a contact at a beam's end, where the normal tur
   // a rod's end onto what continues it goes round the end without passing through anything.
   const double R = 1e-3;
   for (double x_cross : {0.5 * R, -0.01}) {
-    BeamModel model;
-    const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
-    model.add_straight_beam("A", {-0.02, 0, 0}, {0, 0, 0}, {0, 0, 1}, 4, p);
-    model.add_straight_beam("B", {x_cross, -0.02, -2 * R}, {x_cross, 0.02, -2 * R}, {0, 0, 1}, 4, p);
+    const BeamModel model =
+        two_rods(R, {-0.02, 0, 0}, {0, 0, 0}, {x_cross, -0.02, -2 * R}, {x_cross, 0.02, -2 * R});
     ContactTerm contact(model, {.detection = {}});
     contact.impose_side(0, 1, {0, 0, 1});
     contact.regenerate(model.reference());
@@ -145,10 +149,8 @@ TEST_CASE("a side flips only a normal that is clearly against it, not one across
   const Eigen::Vector3d t = Eigen::Vector3d(0, 0.1, 1).normalized();
   const Eigen::Vector3d m = Eigen::Vector3d::UnitX().cross(t).normalized() * -1;  // (0, 1, −0.1)/|·|
   const Eigen::Vector3d c = 2.5 * R * m;
-  BeamModel model;
-  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
-  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
-  model.add_straight_beam("B", c - 0.02 * t, c + 0.02 * t, Eigen::Vector3d::UnitX(), 4, p);
+  const BeamModel model =
+      two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, c - 0.02 * t, c + 0.02 * t, Eigen::Vector3d::UnitX());
   ContactTerm contact(model, {.detection = {}});
   contact.impose_side(0, 1, {0, 0, 1});
   contact.regenerate(model.reference());
@@ -166,10 +168,7 @@ TEST_CASE("penalty adaptation aims at half the allowed penetration, its growth c
   // 0.05 R. With g0 = 0.25 · 0.05 R the force at the default k is k (p − g0/2); the penalty that
   // gives that force at half the allowed penetration is k (p − g0/2) / (0.025 R − g0/2), 10.33 k.
   const double R = 1e-3;
-  BeamModel model;
-  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
-  model.add_straight_beam("A", {-0.02, 0, 0}, {0.02, 0, 0}, {0, 0, 1}, 4, p);
-  model.add_straight_beam("B", {0, -0.02, -1.8 * R}, {0, 0.02, -1.8 * R}, {0, 0, 1}, 4, p);
+  const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, -1.8 * R}, {0, 0.02, -1.8 * R});
   const double k0 = 1e-3 * 200e9 * R, g0 = 0.25 * 0.05 * R;
   const double target = k0 * (0.2 * R - 0.5 * g0) / (0.025 * R - 0.5 * g0);
   for (double cap : {100.0, 2.0}) {
@@ -188,10 +187,8 @@ TEST_CASE("at a beam end joined to another beam the side is kept", "[full][conta
   // whose end goes on into its struts): nothing can go round that end, so the imposed side "B
   // above A" flips the normal there as it does along A.
   const double R = 1e-3;
-  BeamModel model;
-  const int p = model.add_property("rod", SectionMoments::circle(R), {.young = 200e9, .poisson = 0.3});
-  model.add_straight_beam("A", {-0.02, 0, 0}, {0, 0, 0}, {0, 0, 1}, 4, p);
-  model.add_straight_beam("B", {0.5 * R, -0.02, -2 * R}, {0.5 * R, 0.02, -2 * R}, {0, 0, 1}, 4, p);
+  const BeamModel model =
+      two_rods(R, {-0.02, 0, 0}, {0, 0, 0}, {0.5 * R, -0.02, -2 * R}, {0.5 * R, 0.02, -2 * R});
   for (const bool joined : {false, true}) {
     DetectionSettings detection;
     if (joined) detection.joined_ends = {{0, 1}};
