@@ -20,6 +20,18 @@ BeamModel two_rods(double R, const Eigen::Vector3d& a0, const Eigen::Vector3d& a
   model.add_straight_beam("B", b0, b1, b_director, 4, p);
   return model;
 }
+
+// The one contact of `model` with the side "B above A" imposed, and the z of its normal from A to B.
+std::pair<ContactState, double> only_contact_side_up(const BeamModel& model,
+                                                     const DetectionSettings& detection = {}) {
+  ContactTerm contact(model, {.detection = detection});
+  contact.impose_side(0, 1, {0, 0, 1});
+  contact.regenerate(model.reference());
+  const auto states = contact.states(model.reference());
+  REQUIRE(states.size() == 1);
+  const ContactState& c = states.front();
+  return {c, (c.beam_a == 0 ? 1 : -1) * c.normal.z()};
+}
 }  // namespace
 
 TEST_CASE("a yarn lying along a curved ring gets contact points all along the arc",
@@ -120,13 +132,7 @@ TEST_CASE("no side is imposed on a contact at a beam's end, where the normal tur
   for (double x_cross : {0.5 * R, -0.01}) {
     const BeamModel model =
         two_rods(R, {-0.02, 0, 0}, {0, 0, 0}, {x_cross, -0.02, -2 * R}, {x_cross, 0.02, -2 * R});
-    ContactTerm contact(model, {.detection = {}});
-    contact.impose_side(0, 1, {0, 0, 1});
-    contact.regenerate(model.reference());
-    const auto states = contact.states(model.reference());
-    REQUIRE(states.size() == 1);
-    const ContactState& c = states.front();
-    const double nz = (c.beam_a == 0 ? 1 : -1) * c.normal.z();
+    const auto [c, nz] = only_contact_side_up(model);
     INFO("B crosses at x = " << x_cross);
     if (x_cross > 0) {  // past A's end: the distance from the end, along the normal found
       CHECK(nz < 0);
@@ -192,13 +198,7 @@ TEST_CASE("at a beam end joined to another beam the side is kept", "[full][conta
   for (const bool joined : {false, true}) {
     DetectionSettings detection;
     if (joined) detection.joined_ends = {{0, 1}};
-    ContactTerm contact(model, {.detection = detection});
-    contact.impose_side(0, 1, {0, 0, 1});
-    contact.regenerate(model.reference());
-    const auto states = contact.states(model.reference());
-    REQUIRE(states.size() == 1);
-    const ContactState& c = states.front();
-    const double nz = (c.beam_a == 0 ? 1 : -1) * c.normal.z();
+    const double nz = only_contact_side_up(model, detection).second;
     INFO("A's end joined: " << joined);
     if (joined)
       CHECK(nz > 0.9);
