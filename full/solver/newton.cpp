@@ -184,8 +184,9 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     for (const PrescribedDof& p : problem_.prescribed())
       reaction += r[p.dof] * r[p.dof];
     res.reference_force = std::max({res.reference_force, std::sqrt(reaction), first_norm});
-    const bool residual_ok = norm <= settings_.residual_tolerance * res.reference_force +
-                                         settings_.residual_floor + roundoff_force_;
+    const double criterion =
+        settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
+    const bool residual_ok = norm <= criterion;
     // At the round-off floor the correction is noise (‖K⁻¹‖ times round-off), so only the residual counts.
     const bool at_roundoff = norm <= roundoff_force_ && res.iterations > 0;
     if (residual_ok && (last_increment <= settings_.increment_tolerance || at_roundoff)) {
@@ -197,8 +198,6 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
       res.status = NewtonStatus::diverged;
       return res;
     }
-    const double criterion =
-        settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
     if (settings_.relaxed_acceptance > 0 && norm < best_norm) best_norm = norm, x_best = x;
     if (res.iterations >= settings_.max_iterations) {
       res.status = NewtonStatus::max_iterations;
