@@ -187,15 +187,24 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
   regeneration_seconds_ += seconds_since(t0);
 }
 
-double ContactTerm::step_limit(const Eigen::VectorXd&, const Eigen::VectorXd& dx) const {
+double ContactTerm::step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& dx) const {
   double alpha = 1;
   ContactVector dq;
   for (const Element& e : elements_) {
     for (int n = 0; n < kContactNodes; ++n)
       dq.segment<9>(9 * n) = dx.segment<9>(9 * e.map.nodes[n]);
-    const double relative = e.map.relative_position(dq).norm();
+    const Eigen::Vector3d relative = e.map.relative_position(dq);
     const double allowed = min_radius(e.where.beam_a, e.where.beam_b);
-    if (relative > allowed) alpha = std::min(alpha, allowed / relative);
+    if (relative.norm() > allowed) alpha = std::min(alpha, allowed / relative.norm());
+    if (!settings_.land_on_contact) continue;
+    // An open point (no force, so no stiffness in the tangent) that the correction would drive
+    // deeper than the allowed penetration stops there: the next iterate has it active, with its
+    // stiffness, instead of bouncing off a penetration of up to a radius (docs/theory.md §6).
+    const double closing = -e.where.normal.dot(relative);
+    if (closing <= 0) continue;
+    const double g = evaluate(e, x, nullptr, nullptr).gap;
+    const double land = -allowed_penetration(e.where.beam_a, e.where.beam_b);
+    if (g >= 0 && g - closing < land) alpha = std::min(alpha, (g - land) / closing);
   }
   return alpha;
 }

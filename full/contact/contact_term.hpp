@@ -24,8 +24,11 @@
 namespace heddle::full {
 
 struct ContactSettings {
-  double friction = 0;                     ///< Coulomb coefficient μ
-  double penetration_fraction = 0.05;      ///< largest penetration / smaller radius of the pair
+  double friction = 0;                 ///< Coulomb coefficient μ
+  double penetration_fraction = 0.05;  ///< largest penetration / smaller radius of the pair
+  /// A Newton correction that would take an open point deeper than the allowed penetration is cut
+  /// to land it there (ContactTerm::step_limit).
+  bool land_on_contact = true;
   double regularization_fraction = 0.25;   ///< g0 / allowed penetration
   double tangential_stiffness_factor = 1;  ///< k_t / k (when slip_length_fraction is 0)
   /// Stick zone of friction as a fraction of the pair's smaller radius (0: k_t from the factor above).

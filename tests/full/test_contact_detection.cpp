@@ -104,8 +104,10 @@ TEST_CASE("contact limits how far two touching parts move relative to each other
   // together is accepted whole; one that drives B 4R into A is cut to the smaller radius R of
   // relative motion; one that moves B along A's axis by 4R is cut the same way (the particles slide).
   const double R = 1e-3;
+  // (Landing on the surface, tested below, is off here: these two rods just touch, so B's point is
+  // open and the landing cut would be the smaller one.)
   const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, 2 * R}, {0, 0.02, 2 * R});
-  ContactTerm contact(model, {.detection = {}});
+  ContactTerm contact(model, {.land_on_contact = false, .detection = {}});
   contact.regenerate(model.reference());
   REQUIRE(contact.element_count() == 1);
   const Eigen::VectorXd& X = model.reference();
@@ -120,6 +122,45 @@ TEST_CASE("contact limits how far two touching parts move relative to each other
   CHECK(contact.step_limit(X, move({0, 0, 0}, {0, 0, 0.5 * R})) == Approx(1));
   CHECK(contact.step_limit(X, move({0, 0, 0}, {0, 0, -4 * R})) == Approx(0.25));
   CHECK(contact.step_limit(X, move({4 * R, 0, 0}, {0, 0, 0})) == Approx(0.25));
+}
+
+TEST_CASE("a correction that drives an open contact through the surface is cut to land on it",
+          "[full][contact_detection]") {
+  // Rod B crosses rod A 0.5 R above touching: open, so the tangent has no contact stiffness for it.
+  // Driven 4 R down, the relative-motion cap alone allows R (α = 1/4) and would leave B 0.5 R deep,
+  // far beyond the allowed penetration p = 0.05 R. Landing cuts it to end at −p:
+  // α = (0.5 R + p) / 4 R. An opening move, a slide along A, and a move of a contact already
+  // carrying force are not cut by it.
+  const double R = 1e-3, p = 0.05 * R;
+  auto rods = [&](double gap) {
+    return two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, 2 * R + gap}, {0, 0.02, 2 * R + gap});
+  };
+  auto move_b = [](const BeamModel& model, const Eigen::Vector3d& b) {
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(model.reference().size());
+    for (int n : model.beams()[1].nodes)
+      dx.segment<3>(9 * n) = b;
+    return dx;
+  };
+  const ContactSettings landing{.penetration_fraction = 0.05, .land_on_contact = true, .detection = {}};
+  {
+    const BeamModel model = rods(0.5 * R);
+    ContactTerm contact(model, landing);
+    contact.regenerate(model.reference());
+    REQUIRE(contact.element_count() == 1);
+    const Eigen::VectorXd& X = model.reference();
+    CHECK(contact.step_limit(X, move_b(model, {0, 0, -4 * R})) == Approx((0.5 * R + p) / (4 * R)));
+    CHECK(contact.step_limit(X, move_b(model, {0, 0, 0.4 * R})) == Approx(1));
+    CHECK(contact.step_limit(X, move_b(model, {0.5 * R, 0, 0})) == Approx(1));
+    // Where the landing point is within reach, nothing is cut: 0.5 R down ends 0 deep.
+    CHECK(contact.step_limit(X, move_b(model, {0, 0, -0.5 * R})) == Approx(1));
+  }
+  {
+    const BeamModel model = rods(-0.5 * p);  // pressed in: the point carries force and stiffness
+    ContactTerm contact(model, landing);
+    contact.regenerate(model.reference());
+    REQUIRE(contact.element_count() == 1);
+    CHECK(contact.step_limit(model.reference(), move_b(model, {0, 0, -0.5 * R})) == Approx(1));
+  }
 }
 
 TEST_CASE("no side is imposed on a contact at a beam's end, where the normal turns round the end",
