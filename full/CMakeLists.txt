@@ -8,6 +8,7 @@ add_library(heddle_full
   model/beam_term.cpp
   model/loads.cpp
   solver/block_sparsity.cpp
+  solver/gmres.cpp
   solver/linear_solver.cpp
   solver/static_problem.cpp
   solver/newton.cpp

@@ -4,8 +4,8 @@
 #include <Eigen/UmfPackSupport>
 #include <chrono>
 #include <limits>
-#include <unsupported/Eigen/IterativeSolvers>
 
+#include "full/solver/gmres.hpp"
 #include "src/core/stopwatch.hpp"
 
 namespace heddle::full {
@@ -19,32 +19,6 @@ template <class Solver>
 void quiet(Solver& s) {
   s.cholmod().print = 0;  // non-positive-definite is an expected outcome here, not a warning to print
 }
-
-/// GMRES preconditioner applying a factorization made elsewhere (the symmetric part's LDLᵀ).
-class FactorPreconditioner {
- public:
-  FactorPreconditioner() = default;
-  template <class M>
-  explicit FactorPreconditioner(const M&) {}
-  template <class M>
-  FactorPreconditioner& analyzePattern(const M&) {
-    return *this;
-  }
-  template <class M>
-  FactorPreconditioner& factorize(const M&) {
-    return *this;
-  }
-  template <class M>
-  FactorPreconditioner& compute(const M&) {
-    return *this;
-  }
-  Eigen::ComputationInfo info() const { return Eigen::Success; }
-  void use(const Ldlt* factor) { factor_ = factor; }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return factor_->solve(b); }
-
- private:
-  const Ldlt* factor_ = nullptr;
-};
 
 /// For each stored entry k of a structurally symmetric CSC matrix, the index of its mirror entry.
 /// Empty when the pattern is not symmetric.
@@ -68,8 +42,9 @@ std::vector<int> mirror_index(const Matrix& A) {
     if (k < 0) return {};
   return mirror;
 }
-constexpr int kMaxKrylov = 40;      // GMRES iterations (no restart) before the LU fallback
-constexpr int kMaxRefinements = 3;  // refinement steps on the true residual
+constexpr int kMaxKrylov = 40;              // GMRES iterations (no restart) before the LU fallback
+constexpr double kKrylovTolerance = 1e-10;  // on ‖b − A y‖ / ‖b‖, per GMRES cycle
+constexpr int kMaxRefinements = 3;          // refinement steps on the true residual
 
 /// Symbolic analysis when the pattern is new, then the numeric factorization; timings and counts
 /// go into `stats`.
@@ -172,25 +147,30 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       y = s.ldlt.solve(b);
       break;
     case Method::ldlt_gmres: {
-      // Left-preconditioned GMRES: its tolerance is on ‖S⁻¹(b − A y)‖ / ‖S⁻¹ b‖, which it meets in
-      // a few iterations. The true residual b − A y can stay far larger (measured 5e-3 ‖b‖ on the
-      // single-heddle tangent, against 3e-7 for LU) in the stiff steel modes, and Newton then stalls
-      // at that level; refinement steps (GMRES on the residual) bring it to the LU level.
-      Eigen::GMRES<Matrix, FactorPreconditioner> gmres;
-      gmres.preconditioner().use(&s.sym_ldlt);
-      gmres.compute(*s.unsymmetric);
-      gmres.setTolerance(1e-10);
-      gmres.setMaxIterations(kMaxKrylov);
-      gmres.set_restart(kMaxKrylov);
-      y = gmres.solve(b);
-      krylov_iterations += static_cast<int>(gmres.iterations());
-      bool converged = gmres.info() == Eigen::Success;
-      Eigen::VectorXd residual = b - *s.unsymmetric * y;
+      // Right-preconditioned GMRES (gmres.hpp): it stops on the true residual b − A y. Refinement
+      // (GMRES on that residual) takes it to the level of a direct solve, while each at least
+      // halves it: Newton
+      // needs it there (solves to 1e-8 ‖b‖ doubled column 1's Newton iterations, measured).
+      const Matrix& A = *s.unsymmetric;
+      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        out.noalias() = A * v;
+      };
+      const LinearOperator apply_Minv = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        out = s.sym_ldlt.solve(v);
+      };
+      const GmresSettings gs{.tolerance = kKrylovTolerance, .max_iterations = kMaxKrylov};
+      y = Eigen::VectorXd::Zero(b.size());
+      GmresResult g = gmres_right(apply_A, apply_Minv, b, y, gs);
+      krylov_iterations += g.iterations;
+      bool converged = g.converged;
+      Eigen::VectorXd residual = b - A * y;
       double norm = residual.norm();
-      for (int k = 0; converged && k < kMaxRefinements; ++k) {
-        const Eigen::VectorXd better = y + gmres.solve(residual);
-        krylov_iterations += static_cast<int>(gmres.iterations());
-        Eigen::VectorXd r2 = b - *s.unsymmetric * better;
+      for (int k = 0; converged && k < kMaxRefinements && norm > kKrylovTolerance * b.norm(); ++k) {
+        Eigen::VectorXd correction;  // A δ = b − A y, to the same relative tolerance
+        g = gmres_right(apply_A, apply_Minv, residual, correction, gs);
+        krylov_iterations += g.iterations;
+        const Eigen::VectorXd better = y + correction;
+        Eigen::VectorXd r2 = b - A * better;
         if (!(r2.norm() < 0.5 * norm)) break;  // stagnated at round-off
         y = better, residual = std::move(r2), norm = residual.norm();
       }

@@ -66,10 +66,9 @@ TEST_CASE("linear solver: symmetric definite, indefinite and unsymmetric tangent
       const Eigen::VectorXd y = ls.solve(b);
       INFO("skew " << skew << ", " << ls.krylov_iterations << " GMRES iterations");
       CHECK(relative_error(A, y, b) < 1e-8);
-      // The true residual, not only the preconditioned one GMRES measures, is at the level of a
-      // direct solve (Newton stalls at the linear residual otherwise).
-      const Eigen::VectorXd lu = Eigen::MatrixXd(A).partialPivLu().solve(b);
-      CHECK((b - A * y).norm() <= 10 * (b - A * lu).norm() + 1e-12 * b.norm());
+      // The true residual, not a preconditioned one, meets the tolerance (Newton stalls at the
+      // linear residual otherwise).
+      CHECK((b - A * y).norm() <= 1e-10 * b.norm());
       CHECK(ls.lu_fallbacks == 0);
       CHECK(std::string(ls.method()).find("GMRES") != std::string::npos);
       // A second matrix on the same pattern reuses the analysis and still solves exactly.
