@@ -147,10 +147,12 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       y = s.ldlt.solve(b);
       break;
     case Method::ldlt_gmres: {
-      // Right-preconditioned GMRES (gmres.hpp): it stops on the true residual b − A y. Refinement
-      // (GMRES on that residual) takes it to the level of a direct solve, while each at least
-      // halves it: Newton
-      // needs it there (solves to 1e-8 ‖b‖ doubled column 1's Newton iterations, measured).
+      // Right-preconditioned GMRES (gmres.hpp): it stops on the true residual, ‖b − A y‖ <= 1e-10
+      // ‖b‖. Where round-off leaves the computed residual above that, refinement (GMRES on the
+      // residual) brings it down while each step at least halves it. Newton needs it that small: a
+      // residual left at 1e-8 ‖b‖ doubled column 1's Newton iterations, while refining on to the
+      // round-off level of a direct solve cost 2.5 times the Krylov iterations on two-heddles and
+      // saved no Newton iteration (docs/benchmarks.md).
       const Matrix& A = *s.unsymmetric;
       const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
         out.noalias() = A * v;

@@ -9,8 +9,8 @@
 /// against the stiff parts (measured ‖W‖/‖K‖ ≈ 4e-7 on the single-heddle tangent) but not against
 /// the yarn's soft modes, so S alone is not a good Newton tangent (plain iterative refinement with
 /// S⁻¹ diverges there). We factorize S with CHOLMOD LDLᵀ and solve K y = b with GMRES preconditioned
-/// by S⁻¹, which converges in a handful of iterations (a low-rank perturbation of the identity),
-/// then refine on the true residual (GMRES on b − K y) to the level of a direct solve; UMFPACK LU
+/// by S⁻¹ (on the right, so that it stops on the true residual; gmres.hpp), which converges in a
+/// handful of iterations (a low-rank perturbation of the identity); UMFPACK LU
 /// of K is the fallback when GMRES does not converge. Whole tiny-heddle runs take 0.27 of the time
 /// they take with UMFPACK, with the same iterations (docs/benchmarks.md).
 ///
