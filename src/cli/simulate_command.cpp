@@ -49,21 +49,25 @@ struct SimulateOptions {
 constexpr const char* kCheckpointName = "checkpoint.bin";
 
 /// `--trace-newton`: one line per Newton iterate, streamed (a log, like the progress on stderr):
-/// where the residual is largest and which node the last correction moved farthest. Solves are
-/// numbered from 1; iteration 0 is a solve's starting point. docs/simulate.md reads one.
+/// where the residual is largest, which node the last correction moved farthest, and which contact
+/// point's forces changed most since the last iterate. Solves are numbered from 1; iteration 0 is a
+/// solve's starting point. docs/simulate.md reads one.
 class NewtonTrace {
  public:
-  void open(const std::filesystem::path& path, const full::BeamModel& model) {
+  void open(const std::filesystem::path& path, const full::BeamModel& model,
+            const full::ContactTerm& contact) {
     file_.reset(std::fopen(path.c_str(), "w"));
     if (!file_) throw std::runtime_error("cannot write " + path.string());
     model_ = &model;
+    contact_ = &contact;
     beam_of_node_.assign(model.node_count(), 0);
     for (std::size_t b = 0; b < model.beams().size(); ++b)
       for (int n : model.beams()[b].nodes)
         beam_of_node_[n] = static_cast<int>(b);
     std::fprintf(file_.get(),
                  "solve\titeration\tresidual_N\tlargest_node_force_N\tat_beam\tat_x_mm\tat_z_mm\t"
-                 "correction_mm\tcorrection_beam\n");
+                 "correction_mm\tcorrection_beam\tcontact_change_N\tcontact_pair\tcontact_x_mm\t"
+                 "contact_gap_um\tcontact_N\tcontact_sliding\n");
   }
   void operator()(int iteration, const Eigen::VectorXd& x, const Eigen::VectorXd& r) {
     if (!file_) return;
@@ -75,21 +79,50 @@ class NewtonTrace {
       if (f > force) force = f, worst = n;
       if (d > move) move = d, moved = n;
     }
-    std::fprintf(file_.get(), "%d\t%d\t%.6e\t%.6e\t%s\t%.3f\t%.3f\t%.6f\t%s\n", solve_, iteration, r.norm(),
+    std::fprintf(file_.get(), "%d\t%d\t%.6e\t%.6e\t%s\t%.3f\t%.3f\t%.6f\t%s\t", solve_, iteration, r.norm(),
                  force, name_of(worst), 1e3 * x[9 * worst], 1e3 * x[9 * worst + 2], 1e3 * move,
                  iteration == 0 ? "-" : name_of(moved));
+    write_contact_change(iteration, x);
     previous_ = x;
   }
 
  private:
+  // The point whose normal plus friction force changed most since the last iterate of the solve;
+  // "-" at a solve's start and where the contact set was regenerated in between (no pairing).
+  void write_contact_change(int iteration, const Eigen::VectorXd& x) {
+    std::vector<full::ContactState> now = contact_->states(x);
+    const std::uint64_t revision = contact_->coupling_revision();
+    std::size_t best = now.size();
+    double change = -1;
+    if (iteration > 0 && revision == revision_ && now.size() == before_.size())
+      for (std::size_t i = 0; i < now.size(); ++i) {
+        const double d = std::abs(now[i].normal_force - before_[i].normal_force) +
+                         (now[i].friction_force - before_[i].friction_force).norm();
+        if (d > change) change = d, best = i;
+      }
+    if (best == now.size()) {
+      std::fprintf(file_.get(), "-\t-\t-\t-\t-\t-\n");
+    } else {
+      const full::ContactState& c = now[best];
+      const auto& beams = model_->beams();
+      std::fprintf(file_.get(), "%.6e\t%s / %s\t%.3f\t%.3f\t%.6e\t%d\n", change, beams[c.beam_a].name.c_str(),
+                   beams[c.beam_b].name.c_str(), 1e3 * c.point.x(), 1e6 * c.gap, c.normal_force,
+                   c.sliding ? 1 : 0);
+    }
+    before_ = std::move(now);
+    revision_ = revision;
+  }
   const char* name_of(int node) const { return model_->beams()[beam_of_node_[node]].name.c_str(); }
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
   std::unique_ptr<std::FILE, Closer> file_;
   const full::BeamModel* model_ = nullptr;
+  const full::ContactTerm* contact_ = nullptr;
   std::vector<int> beam_of_node_;
   Eigen::VectorXd previous_;
+  std::vector<full::ContactState> before_;
+  std::uint64_t revision_ = 0;
   int solve_ = 0;
 };
 
@@ -253,10 +286,10 @@ int run_simulate(const SimulateOptions& opt) {
   fs::create_directories(o.out_dir);
   const fs::path out(o.out_dir);
   if (o.trace_newton) {
-    if (!split) traces[0].open(out / "newton-trace.tsv", whole->model());
+    if (!split) traces[0].open(out / "newton-trace.tsv", whole->model(), whole->contact());
     for (int k = 0; split && k < parts->parts(); ++k)
       traces[k].open(out / ("newton-trace-column-" + std::to_string(parts->column(k) + 1) + ".tsv"),
-                     parts->part(k).model());
+                     parts->part(k).model(), parts->part(k).contact());
   }
 
   std::vector<full::StepRecord> steps;
