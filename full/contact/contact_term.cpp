@@ -194,8 +194,8 @@ double ContactTerm::step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     for (int n = 0; n < kContactNodes; ++n)
       dq.segment<9>(9 * n) = dx.segment<9>(9 * e.map.nodes[n]);
     const Eigen::Vector3d relative = e.map.relative_position(dq);
-    const double allowed = min_radius(e.where.beam_a, e.where.beam_b);
-    if (relative.norm() > allowed) alpha = std::min(alpha, allowed / relative.norm());
+    const double allowed = min_radius(e.where.beam_a, e.where.beam_b), moved = relative.norm();
+    if (moved > allowed) alpha = std::min(alpha, allowed / moved);
     if (!settings_.land_on_contact) continue;
     // An open point (no force, so no stiffness in the tangent) that the correction would drive
     // deeper than the allowed penetration stops there: the next iterate has it active, with its

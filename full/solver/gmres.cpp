@@ -1,7 +1,6 @@
 #include "full/solver/gmres.hpp"
 
 #include <cmath>
-#include <vector>
 
 namespace heddle::full {
 
@@ -16,7 +15,7 @@ GmresResult gmres_right(const LinearOperator& apply_A, const LinearOperator& app
     res.converged = true;
     return res;
   }
-  Eigen::VectorXd r(n), w(n);
+  Eigen::VectorXd r(n), w(n), z(n);
   apply_A(x, w);
   r = b - w;
   const double beta = r.norm();
@@ -35,7 +34,6 @@ GmresResult gmres_right(const LinearOperator& apply_A, const LinearOperator& app
   g[0] = beta;
   int k = 0;  // columns built
   while (k < m) {
-    Eigen::VectorXd z(n);
     apply_Minv(V.col(k), z);
     Z.col(k) = z;
     apply_A(z, w);

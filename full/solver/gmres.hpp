@@ -8,7 +8,7 @@
 /// the LDLᵀ of the tangent's symmetric part, M⁻¹ shrinks the stiff steel modes, and the true
 /// residual was left up to 5e-3 ‖b‖ there; refinement steps (GMRES again on the residual, each
 /// from an empty Krylov space) took two thirds of all Krylov iterations on interlock-28's column 1
-/// (docs/benchmarks.md).
+/// (a scratch counter; docs/harness-model.md, Sixth session).
 ///
 /// Example:
 ///   GmresResult r = gmres_right(apply_A, apply_M_inverse, b, x, {.tolerance = 1e-10});

@@ -1,7 +1,9 @@
 // Right-preconditioned GMRES against properties of the method that hold in exact arithmetic, and
 // against a dense LU (an independent solver).
 #include <Eigen/Dense>
+#include <array>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "full/solver/gmres.hpp"
 
