@@ -88,7 +88,7 @@ class NewtonTrace {
 
  private:
   // The point whose normal plus friction force changed most since the last iterate of the solve;
-  // "-" at a solve's start and where the contact set was regenerated in between (no pairing).
+  // "-" at a solve's start and where the contact set changed in between (no pairing).
   void write_contact_change(int iteration, const Eigen::VectorXd& x) {
     std::vector<full::ContactState> now = contact_->states(x);
     const std::uint64_t revision = contact_->coupling_revision();
