@@ -46,8 +46,10 @@ struct HarnessRunSettings {
   /// the stiff steel parts leave a round-off floor near 1e-6 of it), increments within 10 nm.
   /// A solve stuck at the iteration limit within 10 times the residual criterion (a limit cycle of
   /// a few 1e-5 to 1e-4 N, from contact onset or a stick/slip switch on a fixed contact set) is
-  /// accepted at its best iterate and counted in RunReport::relaxed_solves.
-  NewtonSettings newton{.max_iterations = 25,
+  /// accepted at its best iterate and counted in RunReport::relaxed_solves. 40 iterations: once the
+  /// friction secant is on (friction_secant_after) a solve converges linearly, and 25 left some
+  /// just above the relaxed level, to be finished by the next step (measured on column 8).
+  NewtonSettings newton{.max_iterations = 40,
                         .residual_tolerance = 1e-5,
                         .increment_tolerance = 1e-8,
                         .relaxed_acceptance = 10};
@@ -65,8 +67,12 @@ struct HarnessRunSettings {
   bool mixed_newton = true;
   /// Contact regenerations per Newton solve before the set is kept (contact_term.hpp).
   int max_regenerations = 8;
-  /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp).
-  double regularization_fraction = 0.25;
+  /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp). Over the whole
+  /// allowed penetration (1) rather than a quarter of it: a light contact between two yarns of one
+  /// column (a few 10 mN, where Newton's corrections are 20 to 30 μm) sat in a 6 μm onset and Newton
+  /// circled open / 0.03 N / 0.8 N there, stopping interlock-28's column 8 in pick 4; single-heddle
+  /// takes 12 % more iterations with it (docs/harness-model.md, seventh session).
+  double regularization_fraction = 1;
   /// Penalty before adaptation [N/m] (0: the contact term's default, 1e-3 E_min R_min).
   double initial_penalty = 0;
   /// Friction's stick zone as a fraction of the pair's smaller radius (12.5 μm for the 0.25 mm
