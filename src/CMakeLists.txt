@@ -5,6 +5,7 @@ add_library(heddle_core
   harness/loom_card.cpp
   harness/case_reader.cpp
   harness/harness_layout.cpp
+  harness/isolated_heddle.cpp
   results/base64.cpp
   results/vtu_writer.cpp
   results/plot_math.cpp

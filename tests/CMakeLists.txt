@@ -13,7 +13,7 @@ function(heddle_test_executable name)
 endfunction()
 
 heddle_test_executable(heddle_core_tests core/test_input_error.cpp core/test_atomic_file.cpp
-  harness/test_loom_card.cpp harness/test_case_reader.cpp harness/test_harness_layout.cpp
+  harness/test_loom_card.cpp harness/test_case_reader.cpp harness/test_harness_layout.cpp harness/test_isolated_heddle.cpp
   results/test_plot_math.cpp results/test_vtu_writer.cpp results/test_report.cpp)
 target_link_libraries(heddle_core_tests PRIVATE heddle::core)
 target_sources(heddle_core_tests PRIVATE harness/test_wif.cpp harness/test_weave_generator.cpp

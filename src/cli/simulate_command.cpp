@@ -24,6 +24,7 @@
 #include "src/core/stopwatch.hpp"
 #include "src/harness/case_reader.hpp"
 #include "src/harness/harness_layout.hpp"
+#include "src/harness/isolated_heddle.hpp"
 #include "src/harness/loom_card.hpp"
 #include "src/results/report_html.hpp"
 
@@ -168,6 +169,10 @@ json summary_json(const HarnessCase& c, const std::vector<full::StepRecord>& ste
       if (s.step_in_stage == s.stage_steps) p.open_force = s.force[k], p.position_error = s.eyelet_error[k];
     }
   }
+  const HarnessLayout layout = build_layout(c);
+  std::vector<IsolatedHeddle> isolated;
+  for (int k = 0; k < nh; ++k)
+    isolated.push_back(isolated_heddle(c, layout, k));
   json per_pick = json::array();
   int blocked = 0;
   for (int pick = 1; pick <= c.card.picks(); ++pick) {
@@ -177,13 +182,15 @@ json summary_json(const HarnessCase& c, const std::vector<full::StepRecord>& ste
       const PickHeddle& p = picks[pick][k];
       const bool reached = std::abs(p.position_error) <= blocked_tolerance;
       blocked += !reached;
-      heddles.push_back({{"heddle", k + 1},
-                         {"target", c.card.rows[pick - 1][k]},
-                         {"open_shed_force_N", p.open_force},
-                         {"peak_force_N", p.peak_force},
-                         {"peak_step", p.peak_step},
-                         {"reached", reached},
-                         {"position_error_m", p.position_error}});
+      heddles.push_back(
+          {{"heddle", k + 1},
+           {"target", c.card.rows[pick - 1][k]},
+           {"open_shed_force_N", p.open_force},
+           {"peak_force_N", p.peak_force},
+           {"isolated_force_N", c.card.rows[pick - 1][k] ? isolated[k].force_up : isolated[k].force_down},
+           {"peak_step", p.peak_step},
+           {"reached", reached},
+           {"position_error_m", p.position_error}});
     }
     per_pick.push_back({{"pick", pick}, {"heddles", heddles}});
   }

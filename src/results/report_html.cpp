@@ -1,6 +1,7 @@
 #include "src/results/report_html.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "src/core/atomic_file.hpp"
@@ -93,6 +94,44 @@ std::string peak_table(const RunSummary& s) {
   return o + "</table>\n";
 }
 
+/// Per heddle and position, the mean open-shed force over the finished picks against the isolated
+/// heddle's closed form: what congestion and friction add (seed §6.1 compares the two levels).
+std::string isolated_table(const RunSummary& s) {
+  struct Level {
+    double isolated = 0, sum = 0, low = INFINITY, high = -INFINITY;
+    int count = 0;
+  };
+  std::string rows;
+  bool any = false;
+  for (int k = 0; k < s.heddles; ++k) {
+    Level level[2];
+    for (const PickResult& p : s.per_pick) {
+      const HeddleAtPick& h = p.heddles[k];
+      if (!std::isfinite(h.isolated_force)) continue;
+      Level& l = level[h.target ? 1 : 0];
+      l.isolated = h.isolated_force, l.sum += h.open_shed_force, ++l.count;
+      l.low = std::min(l.low, h.open_shed_force), l.high = std::max(l.high, h.open_shed_force);
+    }
+    rows += "<tr>" + td(std::to_string(k + 1));
+    for (const Level& l : {level[1], level[0]}) {
+      if (l.count == 0) {
+        rows += td("-") + td("-") + td("-") + td("0");
+        continue;
+      }
+      any = true;
+      const double mean = l.sum / l.count;
+      rows += td(fmt(l.isolated)) + td(fmt(mean)) + td(fmt(mean - l.isolated, 3)) +
+              td(std::to_string(l.count) + " (" + fmt(l.low) + " to " + fmt(l.high) + ")");
+    }
+    rows += "</tr>\n";
+  }
+  if (!any) return "<p>No finished pick has the isolated-heddle level (a summary from an older run).</p>\n";
+  return "<table id=\"isolated-table\"><tr><th>heddle</th><th>up: isolated [N]</th><th>open-shed mean "
+         "[N]</th><th>difference [N]</th><th>picks (range)</th><th>down: isolated [N]</th><th>open-shed "
+         "mean [N]</th><th>difference [N]</th><th>picks (range)</th></tr>\n" +
+         rows + "</table>\n";
+}
+
 }  // namespace
 
 std::string report_html(const EffortTable& t, const RunSummary& s) {
@@ -115,6 +154,11 @@ std::string report_html(const EffortTable& t, const RunSummary& s) {
       "red triangle: the heddle is blocked at that pick's open shed. Curves are drawn from at most two "
       "points per pixel column, the smallest and largest of the column, so no peak is lost.</p>\n" +
       effort_panels_svg(t, s) + "</section>\n";
+  o += "<section id=\"isolated\"><h2>Against an isolated heddle</h2>\n<p class=\"note\">The spring "
+       "return force plus the pull of the heddle's own yarn, straight from its fabric end to the crown it "
+       "rests on and on to its let-off, with no friction and nothing else touching (docs/results.md): the "
+       "two levels of seed §6.1. The difference is what friction and the neighbours add.</p>\n" +
+       isolated_table(s) + "</section>\n";
   o += "<section id=\"blocked\"><h2>Blocked heddles</h2>\n" + blocked_table(s) + "</section>\n";
   o += "<section id=\"peaks\"><h2>Peak forces</h2>\n<p class=\"note\">Per heddle, the largest force over "
        "the finished picks and where it happens.</p>\n" +

@@ -73,6 +73,8 @@ RunSummary parse_summary(const json& j, const std::string& src) {
                      .position_error = get<double>(hs[k], "position_error_m", src, ak),
                      .peak_step = get<int>(hs[k], "peak_step", src, ak),
                      .reached = get<bool>(hs[k], "reached", src, ak)};
+      if (hs[k].contains("isolated_force_N"))
+        h.isolated_force = get<double>(hs[k], "isolated_force_N", src, ak);
       if (h.heddle != static_cast<int>(k) + 1)
         throw InputError(src, 0, ak + "heddle", "expected heddle " + std::to_string(k + 1));
       p.heddles.push_back(h);

@@ -8,6 +8,7 @@
 ///   bool blocked = !s.per_pick[0].heddles[0].reached;
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <utility>
@@ -20,6 +21,9 @@ struct HeddleAtPick {
   double open_shed_force = 0, peak_force = 0, position_error = 0;  // [N], [N], [m]
   int peak_step = 0;
   bool reached = true;
+  /// The closed-form top force at the target position with the heddle's own yarn alone and no
+  /// friction (src/harness/isolated_heddle.hpp) [N]; NaN in a summary written without it.
+  double isolated_force = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PickResult {

@@ -184,3 +184,24 @@ TEST_CASE("report_html lists the linear solver's statistics when the summary has
   REQUIRE(page.find("linear solver: dofs</th><td class=\"l\">4653</td>") != std::string::npos);
   REQUIRE(page.find("linear solver: krylov_iterations</th><td class=\"l\">1234</td>") != std::string::npos);
 }
+
+TEST_CASE("report_html sets each heddle's open-shed mean against its isolated level, per position") {
+  Synthetic s = synthetic();
+  // Without the field (a summary of an older run) the section says so.
+  REQUIRE(count(report_html(s.efforts, parse_summary(s.summary, "s.json")), "<table id=\"isolated-table\"") ==
+          0);
+  // Heddle 1 is up at pick 1 (open shed 1.5 N) and down at pick 2 (1.8 N); isolated 1.25 / 1.5 N.
+  for (json& p : s.summary["per_pick"])
+    for (json& h : p["heddles"])
+      h["isolated_force_N"] = h["target"] == 1 ? 1.25 : 1.5;
+  const RunSummary parsed = parse_summary(s.summary, "s.json");
+  REQUIRE(parsed.per_pick[0].heddles[0].isolated_force == 1.25);
+  const std::string html = report_html(s.efforts, parsed);
+  REQUIRE(count(html, "<table id=\"isolated-table\"") == 1);
+  // Row of heddle 1: up 1.25, 1.5, +0.25, 1 pick; down 1.5, 1.8, +0.3, 1 pick.
+  const std::size_t row = html.find("<tr><td>1</td>", html.find("isolated-table"));
+  REQUIRE(row != std::string::npos);
+  const std::string r = html.substr(row, html.find("</tr>", row) - row);
+  CHECK(r.find("<td>1.25</td><td>1.5</td><td>0.25</td>") != std::string::npos);
+  CHECK(r.find("<td>1.5</td><td>1.8</td><td>0.3</td>") != std::string::npos);
+}
