@@ -155,6 +155,7 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
     fresh.push_back(std::move(e));
   }
   elements_ = std::move(fresh);
+  x_regenerated_ = x;
 
   // Penalty per beam pair: raise it where the largest penetration exceeds the allowed one, aiming at
   // half of it (the force at equilibrium is set by the loads, not by k).
@@ -197,16 +198,30 @@ double ContactTerm::step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     const double allowed = min_radius(e.where.beam_a, e.where.beam_b), moved = relative.norm();
     if (moved > allowed) alpha = std::min(alpha, allowed / moved);
     if (!settings_.land_on_contact) continue;
-    // An open point (no force, so no stiffness in the tangent) that the correction would drive
-    // deeper than the allowed penetration stops there: the next iterate has it active, with its
-    // stiffness, instead of bouncing off a penetration of up to a radius (docs/theory.md §6).
+    // A point not yet at the law's full stiffness (open: no force, so no stiffness in the tangent;
+    // or in its quadratic onset, where the stiffness is k |g| / g0, small near the surface) that the
+    // correction would drive deeper than the allowed penetration stops there: the next iterate has it at the
+    // full stiffness, instead of bouncing off a penetration of up to a radius (docs/theory.md §6).
     const double closing = -e.where.normal.dot(relative);
     if (closing <= 0) continue;
     const double g = evaluate(e, x, nullptr, nullptr).gap;
     const double land = -allowed_penetration(e.where.beam_a, e.where.beam_b);
-    if (g >= 0 && g - closing < land) alpha = std::min(alpha, (g - land) / closing);
+    const double onset =
+        -settings_.regularization_fraction * allowed_penetration(e.where.beam_a, e.where.beam_b);
+    if (g > onset && g - closing < land) alpha = std::min(alpha, (g - land) / closing);
   }
   return alpha;
+}
+
+bool ContactTerm::refresh_at_convergence(const Eigen::VectorXd& x) {
+  if (x_regenerated_.size() != x.size()) return false;
+  double moved = 0;
+  for (Eigen::Index i = 0; i < x.size(); i += 9)
+    moved = std::max(moved, (x.segment<3>(i) - x_regenerated_.segment<3>(i)).norm());
+  if (moved <= settings_.settle_fraction * smallest_radius_) return false;
+  regenerate(x);
+  ++regenerations_;
+  return true;
 }
 
 void ContactTerm::declare_coupling(CouplingGraph& graph) const {

@@ -26,8 +26,9 @@ namespace heddle::full {
 struct ContactSettings {
   double friction = 0;                 ///< Coulomb coefficient μ
   double penetration_fraction = 0.05;  ///< largest penetration / smaller radius of the pair
-  /// A Newton correction that would take an open point deeper than the allowed penetration is cut
-  /// to land it there (ContactTerm::step_limit).
+  /// A Newton correction that would take a point not yet at the normal law's full stiffness (open,
+  /// or in its quadratic onset) deeper than the allowed penetration is cut to land it there
+  /// (ContactTerm::step_limit).
   bool land_on_contact = true;
   double regularization_fraction = 0.25;   ///< g0 / allowed penetration
   double tangential_stiffness_factor = 1;  ///< k_t / k (when slip_length_fraction is 0)
@@ -113,6 +114,10 @@ class ContactTerm final : public Term {
   void newton_iteration(const Eigen::VectorXd& x) override;
   void newton_correction(const Eigen::VectorXd& x, const Eigen::VectorXd& dx, double step) override;
   void commit_step(const Eigen::VectorXd& x) override;
+  /// Regenerates the elements at a converged x if some node moved more than settle_fraction of the
+  /// smallest radius since they were made (the set was kept, max_regenerations), so that a step is
+  /// accepted only as an equilibrium with the contacts its configuration has.
+  bool refresh_at_convergence(const Eigen::VectorXd& x) override;
   /// No element's two particles move relative to each other by more than the pair's smaller radius.
   double step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& dx) const override;
 
@@ -150,6 +155,7 @@ class ContactTerm final : public Term {
   std::map<PairKey, double> penalties_;  // of the current solve, per beam pair (a, b) as detected
   ContactMemory committed_;              // at the last converged step
   Eigen::VectorXd x_start_;
+  Eigen::VectorXd x_regenerated_;  // where the elements were last made
   std::uint64_t revision_ = 0;
   double default_penalty_ = 0;
   double smallest_radius_ = 0;

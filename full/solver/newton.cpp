@@ -142,6 +142,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
   double first_norm = -1, prev_norm = -1, alpha = 1, inc = 0;
   double last_increment = std::numeric_limits<double>::infinity();
   int halvings = 0;
+  int refreshes = 0;       // terms renewed at a converged iterate (refresh_at_convergence)
   Eigen::VectorXd x_best;  // the smallest-residual iterate, for relaxed acceptance
   double best_norm = std::numeric_limits<double>::infinity();
 
@@ -190,8 +191,19 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     // At the round-off floor the correction is noise (‖K⁻¹‖ times round-off), so only the residual counts.
     const bool at_roundoff = norm <= roundoff_force_ && res.iterations > 0;
     if (residual_ok && (last_increment <= settings_.increment_tolerance || at_roundoff)) {
-      res.status = NewtonStatus::converged;
-      return res;
+      // A term whose state went stale while x converged (a contact set kept over the last
+      // iterations) renews it at x, and x is tested again with it.
+      bool refreshed = false;
+      if (refreshes < kMaxRefreshes)
+        for (Term* t : problem_.terms())
+          refreshed = t->refresh_at_convergence(x) || refreshed;
+      if (!refreshed) {
+        res.status = NewtonStatus::converged;
+        return res;
+      }
+      ++refreshes;
+      res.residual_history.pop_back();  // x is tested again at the top, with the renewed terms
+      continue;
     }
     if (res.iterations > 0 &&
         norm > settings_.divergence_factor * std::max(first_norm, settings_.residual_floor)) {

@@ -129,6 +129,7 @@ class NewtonSolver {
   SolverTimings timings_;
   double roundoff_force_ = 0;  // residual level that round-off alone produces [N]
   static constexpr double kRoundoffFactor = 10;
+  static constexpr int kMaxRefreshes = 3;  // per solve
 };
 
 }  // namespace heddle::full

@@ -46,6 +46,10 @@ class Term {
   virtual void newton_correction(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/,
                                  double /*step*/) {}
   virtual void commit_step(const Eigen::VectorXd& /*x*/) {}
+  /// At a converged iterate x, before the solve returns: a term whose state no longer describes x
+  /// (contact elements kept while the configuration moved on) renews it and returns true; the
+  /// solver then tests x again, and iterates on if x is no longer an equilibrium.
+  virtual bool refresh_at_convergence(const Eigen::VectorXd& /*x*/) { return false; }
   /// The largest fraction of the correction dx at x that this term accepts (1: all of it). Contact
   /// limits how far two parts in contact may move relative to each other in one iterate.
   virtual double step_limit(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*dx*/) const { return 1; }

@@ -169,3 +169,43 @@ TEST_CASE("a limit cycle within the relaxed factor is accepted at its best itera
     }
   }
 }
+
+namespace {
+// One free DOF held by a spring k towards an anchor that moves from a to b when the term is asked
+// to refresh at a converged iterate: the model of a contact set renewed at convergence.
+struct MovingAnchor : Term {
+  double k = 10, anchor = 1, renewed = 3;
+  int refreshes = 0;
+  void declare_coupling(CouplingGraph& g) const override { g.add_clique(std::vector<int>{0}); }
+  void assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, TangentScatter* K) const override {
+    r[0] += k * (x[0] - anchor);
+    if (K) {
+      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
+      block(0, 0) = k;
+      K->add_block(0, 0, block);
+    }
+  }
+  bool refresh_at_convergence(const Eigen::VectorXd&) override {
+    if (anchor == renewed) return false;
+    anchor = renewed, ++refreshes;
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("a term renewed at a converged iterate is tested again, and Newton goes on to its equilibrium",
+          "[full][newton]") {
+  MovingAnchor spring;
+  StaticProblem problem(9, 1.0);
+  problem.add_term(spring);
+  for (int c = 1; c < 9; ++c)
+    problem.prescribe(c, 0.0);
+  NewtonSolver newton(problem);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+  const NewtonResult r = newton.solve(x, 1);
+  CHECK(r.status == NewtonStatus::converged);
+  CHECK(spring.refreshes == 1);
+  CHECK(x[0] == Approx(3).epsilon(1e-12));  // the renewed anchor's equilibrium, not the first one
+  // Linear: one correction to x = 1, one to x = 3, each confirmed by the residual test.
+  CHECK(r.iterations == 2);
+}
