@@ -198,17 +198,14 @@ double ContactTerm::step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     const double allowed = min_radius(e.where.beam_a, e.where.beam_b), moved = relative.norm();
     if (moved > allowed) alpha = std::min(alpha, allowed / moved);
     if (!settings_.land_on_contact) continue;
-    // A point not yet at the law's full stiffness (open: no force, so no stiffness in the tangent;
-    // or in its quadratic onset, where the stiffness is k |g| / g0, small near the surface) that the
-    // correction would drive deeper than the allowed penetration stops there: the next iterate has it at the
-    // full stiffness, instead of bouncing off a penetration of up to a radius (docs/theory.md §6).
+    // An open point (no force, so no stiffness in the tangent) that the correction would drive
+    // deeper than the allowed penetration stops there: the next iterate has it active, with its
+    // stiffness, instead of bouncing off a penetration of up to a radius (docs/theory.md §6).
     const double closing = -e.where.normal.dot(relative);
     if (closing <= 0) continue;
     const double g = evaluate(e, x, nullptr, nullptr).gap;
     const double land = -allowed_penetration(e.where.beam_a, e.where.beam_b);
-    const double onset =
-        -settings_.regularization_fraction * allowed_penetration(e.where.beam_a, e.where.beam_b);
-    if (g > onset && g - closing < land) alpha = std::min(alpha, (g - land) / closing);
+    if (g >= 0 && g - closing < land) alpha = std::min(alpha, (g - land) / closing);
   }
   return alpha;
 }

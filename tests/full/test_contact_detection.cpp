@@ -129,8 +129,8 @@ TEST_CASE("a correction that drives an open contact through the surface is cut t
   // Rod B crosses rod A 0.5 R above touching: open, so the tangent has no contact stiffness for it.
   // Driven 4 R down, the relative-motion cap alone allows R (α = 1/4) and would leave B 0.5 R deep,
   // far beyond the allowed penetration p = 0.05 R. Landing cuts it to end at −p:
-  // α = (0.5 R + p) / 4 R. An opening move and a slide along A are not cut by it, nor is a point
-  // already past the law's quadratic onset g0; one pressed less deep is (the law is soft there).
+  // α = (0.5 R + p) / 4 R. An opening move, a slide along A, and a move of a contact already
+  // carrying force are not cut by it.
   const double R = 1e-3, p = 0.05 * R;
   auto rods = [&](double gap) {
     return two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, 2 * R + gap}, {0, 0.02, 2 * R + gap});
@@ -155,17 +155,7 @@ TEST_CASE("a correction that drives an open contact through the surface is cut t
     CHECK(contact.step_limit(X, move_b(model, {0, 0, -0.5 * R})) == Approx(1));
   }
   {
-    // Pressed in by 0.1 p, inside the law's quadratic onset (g0 = p/4 here), where its stiffness is
-    // 0.4 k: it lands at -p too, α = 0.9 p / 0.5 R.
-    const BeamModel model = rods(-0.1 * p);
-    ContactTerm contact(model, landing);
-    contact.regenerate(model.reference());
-    REQUIRE(contact.element_count() == 1);
-    CHECK(contact.step_limit(model.reference(), move_b(model, {0, 0, -0.5 * R})) ==
-          Approx(0.9 * p / (0.5 * R)));
-  }
-  {
-    const BeamModel model = rods(-0.5 * p);  // past the onset: the tangent has the full stiffness
+    const BeamModel model = rods(-0.5 * p);  // pressed in: the point carries force and stiffness
     ContactTerm contact(model, landing);
     contact.regenerate(model.reference());
     REQUIRE(contact.element_count() == 1);
