@@ -26,9 +26,8 @@ namespace heddle::full {
 struct ContactSettings {
   double friction = 0;                 ///< Coulomb coefficient μ
   double penetration_fraction = 0.05;  ///< largest penetration / smaller radius of the pair
-  /// A Newton correction that would take a point not yet at the normal law's full stiffness (open,
-  /// or in its quadratic onset) deeper than the allowed penetration is cut to land it there
-  /// (ContactTerm::step_limit).
+  /// A Newton correction that would take an open point deeper than the allowed penetration is cut
+  /// to land it there (ContactTerm::step_limit).
   bool land_on_contact = true;
   double regularization_fraction = 0.25;   ///< g0 / allowed penetration
   double tangential_stiffness_factor = 1;  ///< k_t / k (when slip_length_fraction is 0)

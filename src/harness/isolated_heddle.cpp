@@ -1,7 +1,5 @@
 #include "src/harness/isolated_heddle.hpp"
 
-#include <algorithm>
-
 namespace heddle {
 
 namespace {
