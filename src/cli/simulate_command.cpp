@@ -156,8 +156,18 @@ std::string efforts_csv(const std::vector<full::StepRecord>& steps) {
   return out.str();
 }
 
-json summary_json(const HarnessCase& c, const std::vector<full::StepRecord>& steps,
-                  const full::RunReport& rep, double blocked_tolerance) {
+/// Each heddle's isolated level (isolated_heddle.hpp), once per run: summary.json is rewritten at
+/// every checkpoint.
+std::vector<IsolatedHeddle> isolated_levels(const HarnessCase& c, const HarnessLayout& layout) {
+  std::vector<IsolatedHeddle> out;
+  for (int k = 0; k < c.heddle_count(); ++k)
+    out.push_back(isolated_heddle(c, layout, k));
+  return out;
+}
+
+json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isolated,
+                  const std::vector<full::StepRecord>& steps, const full::RunReport& rep,
+                  double blocked_tolerance) {
   const int nh = c.heddle_count();
   std::vector<std::vector<PickHeddle>> picks(c.card.picks() + 1, std::vector<PickHeddle>(nh));
   std::vector<bool> finished(c.card.picks() + 1, false);  // the pick's last step converged
@@ -169,10 +179,6 @@ json summary_json(const HarnessCase& c, const std::vector<full::StepRecord>& ste
       if (s.step_in_stage == s.stage_steps) p.open_force = s.force[k], p.position_error = s.eyelet_error[k];
     }
   }
-  const HarnessLayout layout = build_layout(c);
-  std::vector<IsolatedHeddle> isolated;
-  for (int k = 0; k < nh; ++k)
-    isolated.push_back(isolated_heddle(c, layout, k));
   json per_pick = json::array();
   int blocked = 0;
   for (int pick = 1; pick <= c.card.picks(); ++pick) {
@@ -270,6 +276,7 @@ int run_simulate(const SimulateOptions& opt) {
   // --no-split; a resumed run keeps the way it was started.
   const bool split = ck ? !ck->state.parts.empty() : (!o.no_split && warp_columns(c).size() > 1);
   const HarnessLayout layout = split ? HarnessLayout{} : build_layout(c);
+  const std::vector<IsolatedHeddle> isolated = isolated_levels(c, split ? build_layout(c) : layout);
 
   full::HarnessRunSettings settings;
   settings.first_pick = o.first_pick, settings.last_pick = o.last_pick;
@@ -363,7 +370,8 @@ int run_simulate(const SimulateOptions& opt) {
     write_file_atomically(out / kCheckpointName, full::encode_checkpoint(now));
     full::RunReport partial = state.report;
     partial.failure = "running: checkpoint after step " + std::to_string(state.step_counter);
-    write_results(out, efforts_csv(steps), summary_json(c, steps, partial, settings.blocked_tolerance));
+    write_results(out, efforts_csv(steps),
+                  summary_json(c, isolated, steps, partial, settings.blocked_tolerance));
   };
   if (split && !o.quiet && !ck)
     std::fprintf(stderr, "%s: %d warp columns solved side by side, %d DOFs in all (--no-split: one model)\n",
@@ -373,7 +381,7 @@ int run_simulate(const SimulateOptions& opt) {
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   if (unsaved) append_to_series(series, unsaved_step, unsaved_step, *unsaved);
   const auto tr = SteadyClock::now();
-  write_results(out, efforts_csv(steps), summary_json(c, steps, rep, settings.blocked_tolerance));
+  write_results(out, efforts_csv(steps), summary_json(c, isolated, steps, rep, settings.blocked_tolerance));
   if (!o.quiet && !steps.empty())
     std::fprintf(stderr, "report: %s (%.2f s)\n", (out / "report.html").c_str(), seconds_since(tr));
   if (!o.quiet && !series.entries.empty())

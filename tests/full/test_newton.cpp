@@ -171,8 +171,8 @@ TEST_CASE("a limit cycle within the relaxed factor is accepted at its best itera
 }
 
 namespace {
-// One free DOF held by a spring k towards an anchor that moves from a to b when the term is asked
-// to refresh at a converged iterate: the model of a contact set renewed at convergence.
+// One free DOF held by a spring k towards an anchor that moves from 1 to 3 the first time the term
+// is asked to refresh at a converged iterate: the model of a contact set renewed at convergence.
 struct MovingAnchor : Term {
   double k = 10, anchor = 1, renewed = 3;
   int refreshes = 0;
