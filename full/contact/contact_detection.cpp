@@ -1,8 +1,10 @@
 #include "full/contact/contact_detection.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 
 namespace heddle::full {
 
@@ -95,6 +97,69 @@ double project(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, c
   return result;
 }
 
+// Position and its first two derivatives along beam b's axis at chain parameter p (node-index
+// units; p = 2e + 1 + ξ on element e, so d/dp = d/dξ).
+struct AxisJet {
+  Eigen::Vector3d r, rp, rpp;
+};
+
+AxisJet axis_jet(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, double p) {
+  const int n_el = static_cast<int>(beam.elements.size());
+  const int e = std::clamp(static_cast<int>(std::floor(p / 2)), 0, n_el - 1);
+  const double xi = std::clamp(p - 2 * e - 1, -1.0, 1.0);
+  const auto& nodes = m.elements()[beam.elements[e]].nodes;
+  const Eigen::Vector3d r0 = x.segment<3>(9 * nodes[0]), r1 = x.segment<3>(9 * nodes[1]),
+                        r2 = x.segment<3>(9 * nodes[2]);
+  return {0.5 * xi * (xi - 1) * r0 + (1 - xi * xi) * r1 + 0.5 * xi * (xi + 1) * r2,
+          (xi - 0.5) * r0 - 2 * xi * r1 + (xi + 0.5) * r2, r0 - 2 * r1 + r2};
+}
+
+// The closest pair of axis points of beams A and B near (pa, pb), pa in [a0, a1], pb in [b0, b1]:
+// two alternating projections (each the global closest point over its range), then Newton on
+// ½|r_A(pa) − r_B(pb)|² with exact first and second derivatives, a parameter at its bound held
+// there while the gradient pushes it out. Newton converges quadratically where alternating
+// projection converges at the rate cos²φ (φ the crossing angle): after a fixed number of
+// alternations the point still depended on the sample it started from, and jumped when the
+// nearest sample changed.
+std::pair<double, double> closest_pair(const BeamModel& m, const Beam& A, const Beam& B,
+                                       const Eigen::VectorXd& x, double pa, double a0, double a1, double b0,
+                                       double b1) {
+  double pb = project(m, B, x, axis_at(m, A, x, pa).r, b0, b1);
+  for (int it = 0; it < 2; ++it) {
+    pa = project(m, A, x, axis_at(m, B, x, pb).r, a0, a1);
+    pb = project(m, B, x, axis_at(m, A, x, pa).r, b0, b1);
+  }
+  for (int it = 0; it < 20; ++it) {
+    const AxisJet ja = axis_jet(m, A, x, pa), jb = axis_jet(m, B, x, pb);
+    const Eigen::Vector3d d = ja.r - jb.r;
+    Eigen::Vector2d g(d.dot(ja.rp), -d.dot(jb.rp));
+    Eigen::Matrix2d H;
+    H << ja.rp.squaredNorm() + d.dot(ja.rpp), -ja.rp.dot(jb.rp), -ja.rp.dot(jb.rp),
+        jb.rp.squaredNorm() - d.dot(jb.rpp);
+    // A parameter at its bound with the gradient pointing out of the range stays there.
+    const bool hold_a = (pa <= a0 && g[0] > 0) || (pa >= a1 && g[0] < 0);
+    const bool hold_b = (pb <= b0 && g[1] > 0) || (pb >= b1 && g[1] < 0);
+    Eigen::Vector2d step = Eigen::Vector2d::Zero();
+    if (hold_a && hold_b) break;
+    if (hold_a || hold_b) {
+      const int k = hold_a ? 1 : 0;
+      if (!(H(k, k) > 0)) break;
+      step[k] = -g[k] / H(k, k);
+    } else {
+      if (!(H(0, 0) > 0 && H.determinant() > 1e-12 * H(0, 0) * H(1, 1))) break;  // not convex here
+      step = -H.inverse() * g;
+    }
+    const double na = std::clamp(pa + step[0], a0, a1), nb = std::clamp(pb + step[1], b0, b1);
+    // A Newton step must not lengthen the distance (away from the basin it is not convex).
+    if ((axis_at(m, A, x, na).r - axis_at(m, B, x, nb).r).squaredNorm() > d.squaredNorm() * (1 + 1e-12))
+      break;
+    const bool done = std::abs(na - pa) < 1e-12 && std::abs(nb - pb) < 1e-12;
+    pa = na, pb = nb;
+    if (done) break;
+  }
+  return {pa, pb};
+}
+
 // Boundary point of an elliptic section (semi-axes a along d1, b along d2) facing direction v.
 Eigen::Vector2d facing(const SectionMoments& s, const AxisPoint& p, const Eigen::Vector3d& v) {
   const double m1 = v.dot(p.d1.normalized()), m2 = v.dot(p.d2.normalized());
@@ -177,9 +242,36 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
 
   std::vector<DetectedContact> out;
   for (Zone z : proximity_zones(segs, pairs)) {
-    // The sampled beam is the one with the longer interval
-    // (10 % hysteresis so that equal intervals keep the lower beam as A from one iteration to the next)
-    if (chain_length(beams[z.beam_b], x, z.b0, z.b1) > 1.1 * chain_length(beams[z.beam_a], x, z.a0, z.a1)) {
+    // The sampled beam. Where one beam's interval is more than twice as long as the other's (a
+    // yarn round a cylinder, past a long rod element) it is that one: a point of the short axis
+    // is about equally far from all of the long one. Otherwise (two yarns, a yarn along a ring) it is
+    // the one whose sample grid is finer where the zone is (by more than 10 %; else the
+    // lower-numbered beam): each wrap point carries the contact of its sample interval, and a
+    // choice by the lengths alone swapped between two nearly parallel yarns as their intervals
+    // changed, and with it the number of points along their contact, five times over (measured,
+    // docs/harness-model.md, eighth session).
+    //
+    // Samples sit on a grid fixed to the material of the sampled beam (spacing_fraction of the
+    // smaller radius, at most 4 per node interval of the reference mesh), not spread over the zone:
+    // when the zone grows or shrinks the other points keep their place.
+    const double spacing = settings.spacing_fraction *
+                           std::min(model.properties()[beams[z.beam_a].property].section.outer_radius(),
+                                    model.properties()[beams[z.beam_b].property].section.outer_radius());
+    auto per_node_of = [&](const Beam& b) {
+      const double node_spacing =
+          chain_length(b, model.reference(), 0, static_cast<int>(b.nodes.size()) - 1) / (b.nodes.size() - 1);
+      return std::clamp(static_cast<int>(std::ceil(node_spacing / spacing)), 1, 4);
+    };
+    auto sample_length = [&](const Beam& b, int n0, int n1) {
+      const int k = std::clamp((n0 + n1) / 2, 0, static_cast<int>(b.nodes.size()) - 2);
+      return chain_length(b, model.reference(), k, k + 1) / per_node_of(b);
+    };
+    const double length_a = chain_length(beams[z.beam_a], x, z.a0, z.a1),
+                 length_b = chain_length(beams[z.beam_b], x, z.b0, z.b1);
+    const bool sample_b = length_b > 2 * length_a ||
+                          (length_a <= 2 * length_b && 1.1 * sample_length(beams[z.beam_b], z.b0, z.b1) <
+                                                           sample_length(beams[z.beam_a], z.a0, z.a1));
+    if (sample_b) {
       std::swap(z.beam_a, z.beam_b);
       std::swap(z.a0, z.b0);
       std::swap(z.a1, z.b1);
@@ -192,15 +284,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     const double reach = Ra + Rb + margin;
     // B's interval grows by one node each side so projections are not clipped at the zone's edge.
     const double q0 = std::max(0, z.b0 - 1), q1 = std::min(static_cast<int>(B.nodes.size()) - 1, z.b1 + 1);
-    const double length = chain_length(A, x, z.a0, z.a1);
-    // Samples sit on a grid fixed to the material of A (spacing_fraction of the smaller radius,
-    // at most 4 per node interval of the reference mesh), not spread over the zone: when the zone
-    // grows or shrinks the other points keep their place, and the contact force per unit length does
-    // not jump with the number of points.
-    const double node_spacing =
-        chain_length(A, model.reference(), 0, static_cast<int>(A.nodes.size()) - 1) / (A.nodes.size() - 1);
-    const double spacing = settings.spacing_fraction * std::min(Ra, Rb);
-    const int per_node = std::clamp(static_cast<int>(std::ceil(node_spacing / spacing)), 1, 4);
+    const int per_node = per_node_of(A);
     const int first_sample = z.a0 * per_node, last_sample = z.a1 * per_node;
     const int samples = last_sample - first_sample + 1;
     struct Sample {
@@ -211,44 +295,56 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       if (run.empty()) return;
       const auto min_it =
           std::min_element(run.begin(), run.end(), [](auto& p, auto& q) { return p.dist < q.dist; });
-      const AxisPoint pa = axis_at(model, A, x, min_it->pa), pb = axis_at(model, B, x, min_it->pb);
-      // A crossing has a V-shaped distance: within R_min of its minimum d over a length
-      // 2 sqrt(2 d R_min + R_min²) / sin φ along A. A longer near-minimum stretch is a wrap or a parallel
-      // contact (a yarn along a ring, over a cylinder), which keeps every sample.
       const double r_min = std::min(Ra, Rb);
-      double first = min_it->pa, last = min_it->pa;
-      for (const Sample& s : run)
-        if (s.dist <= min_it->dist + r_min) first = std::min(first, s.pa), last = std::max(last, s.pa);
-      const double length_per_node = length / (z.a1 - z.a0);
+      // The run's closest pair of axis points, from its nearest sample.
+      Sample closest = *min_it;
+      std::tie(closest.pa, closest.pb) = closest_pair(model, A, B, x, min_it->pa, z.a0, z.a1, q0, q1);
+      const AxisPoint pa = axis_at(model, A, x, closest.pa), pb = axis_at(model, B, x, closest.pb);
+      closest.dist = (pb.r - pa.r).norm();
+      closest.closest = true;
+      // A crossing has a V-shaped distance: it rises by R_min within 2 sqrt(2 d R_min + R_min²) / sin φ
+      // along A of its minimum d (two straight cylinders). It is a crossing when the distance is more
+      // than R_min above d at 1.25 times that half-length on both sides of the closest pair (or the
+      // beam ends first); a flatter distance is a wrap or a parallel contact (a yarn along a ring,
+      // over a cylinder), which keeps every sample. Probed on the axis, not read off the samples:
+      // on a 10 mm rod element the samples are 2.5 mm apart, and a yarn crossing it between two of
+      // them was taken for a wrap and its contact lost (measured, docs/harness-model.md).
       const double sin_phi = pa.tangent.cross(pb.tangent).norm();
-      const bool crossing =
-          sin_phi > 0.5 && (last - first) * length_per_node <
-                               2.5 * std::sqrt(2 * min_it->dist * r_min + r_min * r_min) / sin_phi;
+      bool crossing = sin_phi > 0.5;
+      if (crossing) {
+        const double half = 1.25 * std::sqrt(2 * closest.dist * r_min + r_min * r_min) / sin_phi;
+        const double dp_half = half / std::max(axis_jet(model, A, x, closest.pa).rp.norm(), 1e-300);
+        const double last_node = static_cast<double>(A.nodes.size() - 1);
+        for (const double probe : {closest.pa - dp_half, closest.pa + dp_half}) {
+          if (probe < 0 || probe > last_node) continue;  // the beam ends within the V
+          const Eigen::Vector3d ra = axis_at(model, A, x, probe).r;
+          const double d = (axis_at(model, B, x, project(model, B, x, ra, q0, q1)).r - ra).norm();
+          if (d <= closest.dist + r_min) crossing = false;
+        }
+      }
       std::vector<Sample> points = run;
       if (crossing) {
-        Sample s = *min_it;  // refine to the closest pair of axis points by alternating projection
-        for (int it = 0; it < 12; ++it) {
-          s.pb = project(model, B, x, axis_at(model, A, x, s.pa).r, q0, q1);
-          s.pa = project(model, A, x, axis_at(model, B, x, s.pb).r, z.a0, z.a1);
-        }
-        points = {s};
+        points = {closest};
       } else {
         // Along a wrap the samples keep their material place, so the closest approach would jump
         // from sample to sample where the gap is U-shaped (a yarn in the crown of an eyelet ring):
-        // each strict local minimum of the distance is replaced by the exact closest pair near it,
-        // which moves continuously with the configuration. Where the minimum passes midway between
-        // two samples, the sample given back and the one taken have equal gaps: no force jump.
-        for (std::size_t i = 1; i + 1 < run.size(); ++i) {
-          if (!(run[i].dist <= run[i - 1].dist && run[i].dist < run[i + 1].dist)) continue;
+        // each strict local minimum of the distance (a run's end counting as one when it is nearer
+        // than its one neighbour) is replaced by the exact closest pair near it, which moves
+        // continuously with the configuration. Where the minimum passes midway between two samples,
+        // the sample given back and the one taken have equal gaps: no force jump.
+        const double dp = 1.0 / per_node;
+        const double inf = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < run.size(); ++i) {
+          const double before = i > 0 ? run[i - 1].dist : inf,
+                       after = i + 1 < run.size() ? run[i + 1].dist : inf;
+          if (!(run[i].dist <= before && run[i].dist < after)) continue;
           // Only a distinct minimum (the gap rising by 1 % of R_min within a sample each side) is a
           // point contact; a conforming wrap (a yarn round a cylinder) keeps its samples.
-          if (run[i - 1].dist + run[i + 1].dist - 2 * run[i].dist < 0.01 * r_min) continue;
+          if (i > 0 && i + 1 < run.size() && before + after - 2 * run[i].dist < 0.01 * r_min) continue;
           Sample s = run[i];
-          for (int it = 0; it < 12; ++it) {
-            s.pb = project(model, B, x, axis_at(model, A, x, s.pa).r, q0, q1);
-            s.pa = std::clamp(project(model, A, x, axis_at(model, B, x, s.pb).r, z.a0, z.a1), run[i - 1].pa,
-                              run[i + 1].pa);
-          }
+          std::tie(s.pa, s.pb) =
+              closest_pair(model, A, B, x, run[i].pa, std::max<double>(z.a0, run[i].pa - dp),
+                           std::min<double>(z.a1, run[i].pa + dp), q0, q1);
           s.dist = (axis_at(model, B, x, s.pb).r - axis_at(model, A, x, s.pa).r).norm();
           s.closest = true;  // the same element a crossing would give: no jump between the two
           if (s.dist < run[i].dist) points[i] = s;
@@ -292,13 +388,21 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       }
       run.clear();
     };
+    // A sample is kept within the reach plus half the distance to its farther neighbour: the closest
+    // approach of a crossing lies within half a sample interval of some sample, which is then
+    // nearer than reach + h/2 (on a rod sampled every 2.5 mm, a yarn crossing between two samples
+    // was otherwise not seen at all). The pair refined from it decides.
+    std::vector<Eigen::Vector3d> ra(samples);
+    for (int i = 0; i < samples; ++i)
+      ra[i] = axis_at(model, A, x, double(first_sample + i) / per_node).r;
     std::vector<Sample> run;
     for (int i = 0; i < samples; ++i) {
       const double pa = double(first_sample + i) / per_node;
-      const Eigen::Vector3d ra = axis_at(model, A, x, pa).r;
-      const double pb = project(model, B, x, ra, q0, q1);
-      const double dist = (axis_at(model, B, x, pb).r - ra).norm();
-      if (dist < reach) {
+      const double pb = project(model, B, x, ra[i], q0, q1);
+      const double dist = (axis_at(model, B, x, pb).r - ra[i]).norm();
+      const double h = std::max(i > 0 ? (ra[i] - ra[i - 1]).norm() : 0.0,
+                                i + 1 < samples ? (ra[i + 1] - ra[i]).norm() : 0.0);
+      if (dist < reach + 0.5 * h) {
         run.push_back({pa, pb, dist});
       } else {
         flush(run);

@@ -7,13 +7,17 @@
 ///    candidate pairs on different beams (broad_phase.hpp), O(n log n).
 /// 2. A proximity zone is a connected run of candidate pairs of one beam pair (indices within 1 on
 ///    both beams): a pair of intervals on the two axes.
-/// 3. The zone's sampled beam S (the one with the longer interval) is sampled at a fraction of the
-///    smaller radius; each sample is projected on the other axis O. The mean of the two axis points is
-///    the intermediate geometry; samples within R_S + R_O + margin are kept.
-/// 4. A run of kept samples whose tangents cross at more than 30° and whose near-minimum stretch
-///    (distance within R_min of its minimum d) is shorter than 1.25 times that of two crossing
-///    cylinders, 2.5 √(2 d R_min + R_min²)/sin φ, is a crossing: one point, refined to the closest pair of
-///    axis points. Otherwise (a yarn along a ring, over a cylinder) every kept sample is a point.
+/// 3. The zone's sampled beam S is the one whose interval is more than twice the other's, else the one
+///    with the finer sample grid there (fixed to the material); it is sampled at a fraction of the
+///    smaller radius (at most 4 samples per node interval); each sample is projected on the other
+///    axis O. Samples within R_S + R_O + margin (plus half a sample interval, so that a crossing
+///    between two samples is seen) are kept.
+/// 4. Each run of kept samples has its closest pair of axis points (Newton on the squared distance
+///    from its nearest sample). It is a crossing, one point there, when the tangents cross at more
+///    than 30° and the distance along S rises by more than R_min within 1.25 times the half-length of
+///    two crossing cylinders, 1.25 √(2 d R_min + R_min²)/sin φ, on both sides. Otherwise (a yarn along
+///    a ring, over a cylinder) every kept sample is a point, each strict local minimum of the
+///    sampled distance replaced by the closest pair near it.
 /// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
 ///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
 ///    side (starting configurations, seed §5.3.1), and so does a remembered one; neither applies

@@ -247,3 +247,53 @@ TEST_CASE("at a beam end joined to another beam the side is kept", "[full][conta
       CHECK(nz < 0);
   }
 }
+
+TEST_CASE("a yarn crossing a long rod element between two samples is one point at the closest pair",
+          "[full][contact_detection]") {
+  // A heddle rod (radius 0.25 mm, 10 mm between nodes, so its samples are 2.5 mm apart) and a yarn
+  // (radius 0.5 mm, 0.25 mm between nodes) crossing it at right angles, their axes 0.7 mm apart: a
+  // penetration of 0.05 mm wherever along the rod the yarn crosses. The rod's zone is much longer
+  // than the yarn's, so the rod is sampled, and the crossing falls between two of its samples.
+  // Taken for a wrap from the samples' distances, the contact was lost (docs/harness-model.md,
+  // eighth session): it must be one point, with the gap and place of the two straight axes.
+  const double Ra = 0.25e-3, Rb = 0.5e-3, d = 0.7e-3;
+  for (double z : {0.0, 0.4e-3, 0.9e-3, 1.25e-3, 1.7e-3, 2.2e-3, 2.5e-3}) {
+    BeamModel model;
+    const int wire = model.add_property("rod", SectionMoments::circle(Ra), {.young = 200e9, .poisson = 0.3});
+    const int tow = model.add_property("yarn", SectionMoments::circle(Rb), {.young = 10e9, .poisson = 0.3});
+    model.add_straight_beam("rod", {0, 0, -0.06}, {0, 0, 0.06}, {1, 0, 0}, 6, wire);
+    model.add_straight_beam("yarn", {-0.02, d, z}, {0.02, d, z}, {0, 0, 1}, 80, tow);
+    ContactTerm contact(model, {.detection = {}});
+    contact.regenerate(model.reference());
+    std::vector<ContactState> touching;
+    for (const ContactState& c : contact.states(model.reference()))
+      if (c.gap < 0) touching.push_back(c);
+    INFO("the yarn crosses at z = " << z);
+    REQUIRE(touching.size() == 1);
+    CHECK(touching[0].gap == Approx(d - Ra - Rb).margin(1e-10));
+    CHECK(touching[0].point.z() == Approx(z).margin(1e-10));
+    CHECK(std::abs(touching[0].normal.y()) == Approx(1).margin(1e-9));
+  }
+}
+
+TEST_CASE("a shallow crossing's point is the exact closest pair, wherever the samples are",
+          "[full][contact_detection]") {
+  // Rod B crosses rod A at 35° in a plane 1.9 R above it; its closest point to A's axis is at
+  // x = x0 on A. Alternating projection from the nearest sample converges at the rate cos² 35° =
+  // 0.67 per sweep, and left the point micrometres off, depending on the sample it started from;
+  // the point must be where the two straight axes are closest.
+  const double R = 1e-3, phi = 35 * std::numbers::pi / 180;
+  const Eigen::Vector3d t(std::cos(phi), std::sin(phi), 0);
+  for (double x0 : {0.0, 0.3e-3, 0.55e-3, 0.8e-3, 1.1e-3}) {
+    const Eigen::Vector3d c(x0, 0, 1.9 * R);
+    const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, c - 0.02 * t, c + 0.02 * t);
+    ContactTerm contact(model, {.detection = {}});
+    contact.regenerate(model.reference());
+    const auto states = contact.states(model.reference());
+    INFO("B's closest point over x0 = " << x0);
+    REQUIRE(states.size() == 1);
+    CHECK(states[0].gap == Approx(-0.1 * R).margin(1e-12));
+    CHECK(states[0].point.x() == Approx(x0).margin(1e-12));
+    CHECK(states[0].point.y() == Approx(0).margin(1e-12));
+  }
+}
