@@ -65,8 +65,13 @@ struct HarnessRunSettings {
   double contact_margin = 0;
   /// Mixed-integration-point Newton for the beams (beam_term.hpp).
   bool mixed_newton = true;
-  /// Contact regenerations per Newton solve before the set is kept (contact_term.hpp).
-  int max_regenerations = 8;
+  /// Contact regenerations per Newton solve before the set is kept (contact_term.hpp); 0: no limit.
+  /// The limit (8) was there to stop Newton cycling between two sets that each called for the
+  /// other. With detection continuous in the configuration (closest pairs by Newton, crossings
+  /// probed on the axis) it only hid motion: kept sets were renewed at convergence 52 times in
+  /// column 1's first 40 steps, and without it those steps take 1,407 Newton iterations
+  /// instead of 1,929 (docs/harness-model.md, eighth session).
+  int max_regenerations = 0;
   /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp). Over the whole
   /// allowed penetration (1) rather than a quarter of it: a light contact between two yarns of one
   /// column (a few 10 mN, where Newton's corrections are 20 to 30 μm) sat in a 6 μm onset and Newton
