@@ -388,22 +388,25 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       }
       run.clear();
     };
-    // A sample is kept within the reach plus half the distance to its farther neighbour: the closest
-    // approach of a crossing lies within half a sample interval of some sample, which is then
-    // nearer than reach + h/2 (on a rod sampled every 2.5 mm, a yarn crossing between two samples
-    // was otherwise not seen at all). The pair refined from it decides.
+    // A sample is kept within the reach, and a sample nearer than both neighbours also within the
+    // reach plus half the distance to its farther neighbour: the closest approach of a crossing lies
+    // within half a sample interval of such a sample (on a rod sampled every 2.5 mm, a yarn crossing
+    // between two samples was otherwise not seen at all). The pair refined from it decides.
     std::vector<Eigen::Vector3d> ra(samples);
-    for (int i = 0; i < samples; ++i)
+    std::vector<double> pb(samples), dist(samples);
+    for (int i = 0; i < samples; ++i) {
       ra[i] = axis_at(model, A, x, double(first_sample + i) / per_node).r;
+      pb[i] = project(model, B, x, ra[i], q0, q1);
+      dist[i] = (axis_at(model, B, x, pb[i]).r - ra[i]).norm();
+    }
     std::vector<Sample> run;
     for (int i = 0; i < samples; ++i) {
-      const double pa = double(first_sample + i) / per_node;
-      const double pb = project(model, B, x, ra[i], q0, q1);
-      const double dist = (axis_at(model, B, x, pb).r - ra[i]).norm();
-      const double h = std::max(i > 0 ? (ra[i] - ra[i - 1]).norm() : 0.0,
-                                i + 1 < samples ? (ra[i + 1] - ra[i]).norm() : 0.0);
-      if (dist < reach + 0.5 * h) {
-        run.push_back({pa, pb, dist});
+      const bool before = i > 0, after = i + 1 < samples;
+      const bool nearest = (!before || dist[i] <= dist[i - 1]) && (!after || dist[i] <= dist[i + 1]);
+      const double h =
+          std::max(before ? (ra[i] - ra[i - 1]).norm() : 0.0, after ? (ra[i + 1] - ra[i]).norm() : 0.0);
+      if (dist[i] < reach || (nearest && dist[i] < reach + 0.5 * h)) {
+        run.push_back({double(first_sample + i) / per_node, pb[i], dist[i]});
       } else {
         flush(run);
       }
