@@ -66,12 +66,12 @@ struct HarnessRunSettings {
   /// Mixed-integration-point Newton for the beams (beam_term.hpp).
   bool mixed_newton = true;
   /// Contact regenerations per Newton solve before the set is kept (contact_term.hpp); 0: no limit.
-  /// The limit (8) was there to stop Newton cycling between two sets that each called for the
-  /// other. With detection continuous in the configuration (closest pairs by Newton, crossings
-  /// probed on the axis) it only hid motion: kept sets were renewed at convergence 52 times in
-  /// column 1's first 40 steps, and without it those steps take 1,407 Newton iterations
-  /// instead of 1,929 (docs/harness-model.md, eighth session).
-  int max_regenerations = 0;
+  /// The limit stops Newton cycling between two sets that each call for the other. Without it,
+  /// column 1's first 40 steps take about a third fewer Newton iterations and renew far fewer kept
+  /// sets at convergence, but with interlock-28's own card column 1 then cycles at pick 2, step 1
+  /// (the residual stuck at 0.40 N) where with the limit it goes on (docs/harness-model.md, eighth
+  /// session).
+  int max_regenerations = 8;
   /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp). Over the whole
   /// allowed penetration (1) rather than a quarter of it: a light contact between two yarns of one
   /// column (a few 10 mN, where Newton's corrections are 20 to 30 μm) sat in a 6 μm onset and Newton
