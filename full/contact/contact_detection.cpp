@@ -230,9 +230,12 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
   const auto& beams = model.beams();
   double smallest_radius = std::numeric_limits<double>::infinity();
   std::vector<AxisSegment> segs;
+  std::vector<double> mean_node_spacing(beams.size());  // in the reference, for the sample grids
   for (int b = 0; b < static_cast<int>(beams.size()); ++b) {
     const double R = model.properties()[beams[b].property].section.outer_radius();
     smallest_radius = std::min(smallest_radius, R);
+    const int last = static_cast<int>(beams[b].nodes.size()) - 1;
+    mean_node_spacing[b] = last > 0 ? chain_length(beams[b], model.reference(), 0, last) / last : 0;
     for (int k = 0; k + 1 < static_cast<int>(beams[b].nodes.size()); ++k)
       segs.push_back({x.segment<3>(9 * beams[b].nodes[k]), x.segment<3>(9 * beams[b].nodes[k + 1]), R, b, k});
   }
@@ -257,20 +260,18 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     const double spacing = settings.spacing_fraction *
                            std::min(model.properties()[beams[z.beam_a].property].section.outer_radius(),
                                     model.properties()[beams[z.beam_b].property].section.outer_radius());
-    auto per_node_of = [&](const Beam& b) {
-      const double node_spacing =
-          chain_length(b, model.reference(), 0, static_cast<int>(b.nodes.size()) - 1) / (b.nodes.size() - 1);
-      return std::clamp(static_cast<int>(std::ceil(node_spacing / spacing)), 1, 4);
+    auto per_node_of = [&](int b) {
+      return std::clamp(static_cast<int>(std::ceil(mean_node_spacing[b] / spacing)), 1, 4);
     };
-    auto sample_length = [&](const Beam& b, int n0, int n1) {
-      const int k = std::clamp((n0 + n1) / 2, 0, static_cast<int>(b.nodes.size()) - 2);
-      return chain_length(b, model.reference(), k, k + 1) / per_node_of(b);
+    auto sample_length = [&](int b, int n0, int n1) {
+      const int k = std::clamp((n0 + n1) / 2, 0, static_cast<int>(beams[b].nodes.size()) - 2);
+      return chain_length(beams[b], model.reference(), k, k + 1) / per_node_of(b);
     };
     const double length_a = chain_length(beams[z.beam_a], x, z.a0, z.a1),
                  length_b = chain_length(beams[z.beam_b], x, z.b0, z.b1);
     const bool sample_b = length_b > 2 * length_a ||
-                          (length_a <= 2 * length_b && 1.1 * sample_length(beams[z.beam_b], z.b0, z.b1) <
-                                                           sample_length(beams[z.beam_a], z.a0, z.a1));
+                          (length_a <= 2 * length_b &&
+                           1.1 * sample_length(z.beam_b, z.b0, z.b1) < sample_length(z.beam_a, z.a0, z.a1));
     if (sample_b) {
       std::swap(z.beam_a, z.beam_b);
       std::swap(z.a0, z.b0);
@@ -284,7 +285,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     const double reach = Ra + Rb + margin;
     // B's interval grows by one node each side so projections are not clipped at the zone's edge.
     const double q0 = std::max(0, z.b0 - 1), q1 = std::min(static_cast<int>(B.nodes.size()) - 1, z.b1 + 1);
-    const int per_node = per_node_of(A);
+    const int per_node = per_node_of(z.beam_a);
     const int first_sample = z.a0 * per_node, last_sample = z.a1 * per_node;
     const int samples = last_sample - first_sample + 1;
     struct Sample {

@@ -10,8 +10,9 @@
 /// 3. The zone's sampled beam S is the one whose interval is more than twice the other's, else the one
 ///    with the finer sample grid there (fixed to the material); it is sampled at a fraction of the
 ///    smaller radius (at most 4 samples per node interval); each sample is projected on the other
-///    axis O. Samples within R_S + R_O + margin (plus half a sample interval, so that a crossing
-///    between two samples is seen) are kept.
+///    axis O. Samples within R_S + R_O + margin are kept, and a sample nearer than both its
+///    neighbours also within that plus half a sample interval (so that a crossing between two
+///    samples is seen).
 /// 4. Each run of kept samples has its closest pair of axis points (Newton on the squared distance
 ///    from its nearest sample). It is a crossing, one point there, when the tangents cross at more
 ///    than 30° and the distance along S rises by more than R_min within 1.25 times the half-length of

@@ -210,17 +210,12 @@ double ContactTerm::step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   return alpha;
 }
 
-double ContactTerm::motion_since_regeneration(const Eigen::VectorXd& x) const {
-  if (x_regenerated_.size() != x.size()) return std::numeric_limits<double>::infinity();
+bool ContactTerm::refresh_at_convergence(const Eigen::VectorXd& x) {
+  if (x_regenerated_.size() != x.size()) return false;
   double moved = 0;
   for (Eigen::Index i = 0; i < x.size(); i += 9)
     moved = std::max(moved, (x.segment<3>(i) - x_regenerated_.segment<3>(i)).norm());
-  return moved;
-}
-
-bool ContactTerm::refresh_at_convergence(const Eigen::VectorXd& x) {
-  if (x_regenerated_.size() != x.size()) return false;
-  if (motion_since_regeneration(x) <= settings_.settle_fraction * smallest_radius_) return false;
+  if (moved <= settings_.settle_fraction * smallest_radius_) return false;
   regenerate(x);
   ++regenerations_;
   return true;

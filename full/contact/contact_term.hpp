@@ -146,8 +146,6 @@ class ContactTerm final : public Term {
   ContactResponse evaluate(const Element& e, const Eigen::VectorXd& x, ContactVector* r,
                            ContactMatrix* K) const;
   double min_radius(int a, int b) const;
-  /// Largest node displacement since the elements were last made [m] (infinite before the first).
-  double motion_since_regeneration(const Eigen::VectorXd& x) const;
 
   const BeamModel& model_;
   ContactSettings settings_;
