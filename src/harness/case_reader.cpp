@@ -36,7 +36,10 @@ HeddleSpec default_heddle() {
   HeddleSpec h;
   h.cord = part(0.5e-3, 5e9, 0.3, 0.01, 0.01, 4);
   h.rod = part(0.3e-3, kSteel, 0.3, 1, 1, 6);
-  h.ring = part(0.25e-3, kSteel, 0.3, 1, 1, 3);  // odd: each crown lies inside an element
+  // Odd: each crown lies inside an element. 7, not 3: where two quadratic elements of the ellipse
+  // meet their tangents differ by 0.45° (4.1° with 3), and a yarn sliding past that node sees its gap
+  // jump by the kink times its distance past it (docs/harness-model.md, ninth session).
+  h.ring = part(0.25e-3, kSteel, 0.3, 1, 1, 7);
   h.strut = part(0.25e-3, kSteel, 0.3, 1, 1, 1);
   h.cord_length = 0.20;
   h.rod_length = 0.12;

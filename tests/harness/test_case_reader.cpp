@@ -245,7 +245,7 @@ TEST_CASE("case reader: defaults of the optional fields", "[harness][case_reader
   CHECK(c.heddle.rod.material.young == 210e9);
   CHECK(c.heddle.rod.elements == 6);
   CHECK(c.heddle.ring.radius == 0.25e-3);
-  CHECK(c.heddle.ring.elements == 3);
+  CHECK(c.heddle.ring.elements == 7);
   CHECK(c.heddle.strut.radius == 0.25e-3);
   CHECK(c.heddle.strut.elements == 1);
   for (const heddle::PartSpec* p : {&c.heddle.rod, &c.heddle.ring, &c.heddle.strut}) {

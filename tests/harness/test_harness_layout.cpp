@@ -1,8 +1,11 @@
 // Harness layout (src/harness/harness_layout.hpp): the starting configuration built from a case.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 
 #include "src/core/input_error.hpp"
 #include "src/harness/case_reader.hpp"
@@ -94,4 +97,43 @@ TEST_CASE("layout: a yarn that would start inside another heddle's eyelet is ref
     CHECK_THAT(e.what(), Catch::Contains("would pass through the eyelet of heddle"));
     CHECK_THAT(e.what(), Catch::Contains("case.toml"));
   }
+}
+
+namespace {
+/// The angle between the tangents of two 3-node elements at the node they share [rad]: the left
+/// element's quadratic interpolant at ξ = 1, the right one's at ξ = −1 (the axis is only C0 there).
+double kink_at(const std::vector<Eigen::Vector3d>& p, std::size_t node) {
+  const Eigen::Vector3d left = 0.5 * (p[node] - p[node - 2]) + (p[node] - 2 * p[node - 1] + p[node - 2]);
+  const Eigen::Vector3d right = 0.5 * (p[node + 2] - p[node]) - (p[node + 2] - 2 * p[node + 1] + p[node]);
+  return std::acos(std::clamp(left.normalized().dot(right.normalized()), -1.0, 1.0));
+}
+
+double largest_ring_kink(const HarnessCase& c) {
+  const HarnessLayout h = build_layout(c);
+  const std::vector<Eigen::Vector3d>& p = h.beams[h.heddles[0].ring_up].points;
+  double worst = 0;
+  for (std::size_t node = 2; node + 2 < p.size(); node += 2)
+    worst = std::max(worst, kink_at(p, node));
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("layout: the default eyelet ring's elements meet at their nodes within half a degree",
+          "[harness][layout]") {
+  // A yarn sliding over the ring past a node sees the other element's surface, tilted by the kink:
+  // 40 μm past a node, its gap jumps by 40 μm × kink. With 3 elements per half ring (60° of the
+  // ellipse each) the kink is 4.1° and the jump 3 μm, 0.035 N at interlock-28's contact stiffness,
+  // and Newton cycled between the two elements (docs/harness-model.md, ninth session).
+  HarnessCase c = read_case(kCases / "single-heddle" / "case.toml");
+  REQUIRE(c.heddle.ring.elements == default_heddle().ring.elements);
+  const double kink = largest_ring_kink(c);
+  CHECK(kink > 0);  // quadratic elements do not reproduce an ellipse
+  CHECK(kink < 0.5 * std::numbers::pi / 180);
+  // The kink of a quadratic interpolant falls at least as the square of the element's angle.
+  c.heddle.ring.elements = 3;
+  const double coarse = largest_ring_kink(c);
+  c.heddle.ring.elements = 7;
+  const double fine = largest_ring_kink(c);
+  CHECK(coarse > 4 * std::numbers::pi / 180);
+  CHECK(coarse / fine > std::pow(7.0 / 3.0, 2));
 }
