@@ -100,6 +100,8 @@ class ContactTerm final : public Term {
   /// is flipped (starting configurations with an initial interpenetration, seed §5.3.1).
   void impose_side(int beam_a, int beam_b, const Eigen::Vector3d& direction);
   void clear_imposed_sides() { sides_.clear(), committed_.imposed_sides_cleared = true; }
+  /// Friction's tangent in slip from this Newton iteration on (ContactSettings::secant_slip_after).
+  void set_secant_slip_after(int iteration) { settings_.secant_slip_after = iteration; }
   /// The state at the last converged step, and its restoration (checkpoint and resume).
   const ContactMemory& memory() const { return committed_; }
   void restore(const ContactMemory& m);

@@ -20,7 +20,7 @@ void put_report(ByteWriter& w, const RunReport& p) {
   w.put(p.steps).put(p.iterations).put(p.cutbacks).put(p.seconds).put(p.assembly_seconds);
   w.put(p.contact_seconds).put(p.factorization_seconds).put(p.analyses).put(p.factorizations);
   w.put(p.krylov_iterations).put(p.lu_fallbacks).put(p.analyze_seconds).put(p.factorize_seconds);
-  w.put(p.solve_seconds).put(p.dofs).put(p.relaxed_solves).put(p.column_clearance);
+  w.put(p.solve_seconds).put(p.dofs).put(p.relaxed_solves).put(p.column_clearance).put(p.retried_steps);
 }
 RunReport get_report(ByteReader& r) {
   RunReport p;
@@ -31,7 +31,7 @@ RunReport get_report(ByteReader& r) {
   p.krylov_iterations = r.get<int>(), p.lu_fallbacks = r.get<int>();
   p.analyze_seconds = r.get<double>(), p.factorize_seconds = r.get<double>();
   p.solve_seconds = r.get<double>(), p.dofs = r.get<int>(), p.relaxed_solves = r.get<int>();
-  p.column_clearance = r.get<double>();
+  p.column_clearance = r.get<double>(), p.retried_steps = r.get<int>();
   return p;
 }
 
@@ -91,7 +91,12 @@ ContactMemory get_contact(ByteReader& r) {
 void put_record(ByteWriter& w, const StepRecord& s) {
   w.put(s.step).put(s.pick).put(s.step_in_stage).put(s.stage_steps);
   w.put_vector(s.target).put_vector(s.z_top).put_vector(s.force).put_vector(s.eyelet_error);
-  w.put(s.iterations).put(s.cutbacks).put(s.contacts).put(s.seconds).put(s.relaxed);
+  w.put(s.iterations)
+      .put(s.cutbacks)
+      .put(s.contacts)
+      .put(s.seconds)
+      .put(s.relaxed)
+      .put(static_cast<std::uint8_t>(s.retried));
 }
 StepRecord get_record(ByteReader& r) {
   StepRecord s;
@@ -99,7 +104,7 @@ StepRecord get_record(ByteReader& r) {
   s.target = r.get_vector<int>(), s.z_top = r.get_vector<double>();
   s.force = r.get_vector<double>(), s.eyelet_error = r.get_vector<double>();
   s.iterations = r.get<int>(), s.cutbacks = r.get<int>(), s.contacts = r.get<int>();
-  s.seconds = r.get<double>(), s.relaxed = r.get<int>();
+  s.seconds = r.get<double>(), s.relaxed = r.get<int>(), s.retried = r.get<std::uint8_t>() != 0;
   return s;
 }
 

@@ -198,14 +198,36 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       return false;
     }
     const auto t0 = SteadyClock::now();
-    const PathResult res = path.follow(x_, (s - 1) * h, s * h);
+    const bool can_retry = settings_.retry_friction_secant_after != settings_.friction_secant_after;
+    Eigen::VectorXd x_before;     // the step's start, for the retry (x and the contact memory are the
+    ContactMemory memory_before;  // whole state a step starts from, as in a checkpoint)
+    if (can_retry) x_before = x_, memory_before = contact_->memory();
+    PathResult res = path.follow(x_, (s - 1) * h, s * h);
+    bool retried = false;
+    if (!res.completed && can_retry) {
+      // Again from the step's start, not from its last converged sub-step: after the cut-backs that
+      // state has slipped its way into where the first tangent failed (measured: from there the
+      // retry cycled too, from the start it converged at once).
+      x_ = x_before;
+      contact_->restore(memory_before);
+      contact_->set_secant_slip_after(settings_.retry_friction_secant_after);
+      const PathResult again = path.follow(x_, (s - 1) * h, s * h);
+      contact_->set_secant_slip_after(settings_.friction_secant_after);
+      res.iterations += again.iterations, res.cutbacks += again.cutbacks, res.relaxed += again.relaxed;
+      res.lambda = again.lambda, res.completed = again.completed;
+      if (!again.completed) res.failure = again.failure;
+      retried = again.completed;
+      rep.retried_steps += retried;
+    }
     rep.iterations += res.iterations;
     rep.cutbacks += res.cutbacks;
     rep.relaxed_solves += res.relaxed;
     if (!res.completed) {
       std::ostringstream msg;
       msg << st.name << ", step " << s << " of " << st.steps << ": Newton " << to_string(res.failure.status)
-          << " at load factor " << res.lambda << " after " << res.cutbacks << " cut-backs; residual history";
+          << " at load factor " << res.lambda << " after " << res.cutbacks << " cut-backs"
+          << (can_retry ? " (tried twice: with friction's secant in slip, then with its own tangent)" : "")
+          << "; residual history";
       for (double r : res.failure.residual_history)
         msg << ' ' << r;
       rep.failure = msg.str();
@@ -223,6 +245,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     rec.iterations = res.iterations;
     rec.cutbacks = res.cutbacks;
     rec.relaxed = res.relaxed;
+    rec.retried = retried;
     rec.contacts = static_cast<int>(contact_->element_count());
     const Eigen::VectorXd react = newton.reactions(x_, s * h);
     for (int k = 0; k < nh; ++k) {

@@ -90,6 +90,12 @@ struct HarnessRunSettings {
   /// ring flipped between slip one way and slip the other every iterate, the heddle swinging
   /// 0.13 mm along x. From the first iteration, the transition took 3 to 4 times the iterations.
   int friction_secant_after = 8;
+  /// A step that still fails after its cut-backs is tried once more from where it stopped with
+  /// friction's own tangent in slip throughout (-1, never the secant; RunReport::retried_steps).
+  /// The secant is a fixed-point iteration: where the true state lies in slip with a slowly turning
+  /// direction it crawls (measured on column 1 of interlock-28, pick 7, step 99: the residual stuck
+  /// at 1.4e-3 N through 10 cut-backs, where Newton with the law's tangent converges at once).
+  int retry_friction_secant_after = -1;
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1
@@ -125,7 +131,8 @@ struct StepRecord {
   std::vector<double> force;         ///< vertical reaction at the top [N]
   std::vector<double> eyelet_error;  ///< eyelet height minus where a free heddle would put it [m]
   int iterations = 0, cutbacks = 0, contacts = 0;
-  int relaxed = 0;  ///< solves of this step accepted at the relaxed residual (NewtonSettings)
+  int relaxed = 0;       ///< solves of this step accepted at the relaxed residual (NewtonSettings)
+  bool retried = false;  ///< converged only on the retry with friction's own tangent (HarnessRunSettings)
   double seconds = 0;
 };
 
@@ -134,6 +141,7 @@ struct RunReport {
   std::string failure;  ///< where and why the run stopped, with the residual history
   int steps = 0, iterations = 0, cutbacks = 0;
   int relaxed_solves = 0;  ///< solves accepted at the relaxed residual (NewtonSettings::relaxed_acceptance)
+  int retried_steps = 0;   ///< steps that converged only on the retry (retry_friction_secant_after)
   /// A run split by warp column (split_simulation.hpp): the smallest surface distance between two
   /// columns over its recorded steps [m], capped at the distance looked at; -1: not split.
   double column_clearance = -1;

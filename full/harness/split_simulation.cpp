@@ -47,6 +47,7 @@ std::pair<double, double> closest_parameters(const Vector3d& p0, const Vector3d&
 void add_counters(RunReport& to, const RunReport& r) {
   to.steps = r.steps;
   to.iterations += r.iterations, to.cutbacks += r.cutbacks, to.relaxed_solves += r.relaxed_solves;
+  to.retried_steps += r.retried_steps;
   to.assembly_seconds += r.assembly_seconds, to.contact_seconds += r.contact_seconds;
   to.factorization_seconds += r.factorization_seconds;
   to.analyses += r.analyses, to.factorizations += r.factorizations;
@@ -171,7 +172,7 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
           m.eyelet_error[g] = r.eyelet_error[i];
         }
         m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
-        m.relaxed += r.relaxed;
+        m.relaxed += r.relaxed, m.retried = m.retried || r.retried;
       }
       m.seconds = seconds_since(last_merge);
       last_merge = SteadyClock::now();

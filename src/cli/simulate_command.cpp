@@ -216,6 +216,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
             {"newton_iterations", rep.iterations},
             {"cutbacks", rep.cutbacks},
             {"relaxed_solves", rep.relaxed_solves},
+            {"retried_steps", rep.retried_steps},
             {"column_clearance_m", rep.column_clearance >= 0 ? json(rep.column_clearance) : json(nullptr)},
             {"assembly_seconds", rep.assembly_seconds},
             {"contact_seconds", rep.contact_seconds},

@@ -18,6 +18,7 @@ HarnessCheckpoint sample() {
   ck.state.stage = 3, ck.state.step_in_stage = 7, ck.state.step_counter = 41;
   ck.state.report.iterations = 900, ck.state.report.cutbacks = 4, ck.state.report.seconds = 12.5;
   ck.state.report.krylov_iterations = 77, ck.state.report.relaxed_solves = 6;
+  ck.state.report.retried_steps = 4;
   ck.state.x = Eigen::VectorXd::LinSpaced(18, -1.0, 2.0);
   ck.state.contact.penalties[{0, 3}] = 125.0;
   ck.state.contact.history[{0, 3}] = {{1.25, 0.5, {1e-6, -2e-6, 0}}, {2.5, 0.5, {0, 0, 3e-7}}};
@@ -28,6 +29,7 @@ HarnessCheckpoint sample() {
     r.step = s, r.pick = 2, r.step_in_stage = s, r.stage_steps = 10;
     r.target = {1, 0}, r.z_top = {0.01 * s, -0.01}, r.force = {1.2, 0.8 + s}, r.eyelet_error = {1e-5, 2e-5};
     r.iterations = 10 + s, r.cutbacks = s % 2, r.contacts = 3, r.seconds = 0.25, r.relaxed = s - 1;
+    r.retried = s == 2;
     ck.records.push_back(r);
   }
   return ck;
@@ -50,6 +52,7 @@ TEST_CASE("checkpoint: decode(encode(c)) == c") {
   CHECK(b.state.report.iterations == 900);
   CHECK(b.state.report.krylov_iterations == 77);
   CHECK(b.state.report.relaxed_solves == 6);
+  CHECK(b.state.report.retried_steps == 4);
   CHECK(b.state.report.seconds == 12.5);
   CHECK(b.state.x == a.state.x);
   CHECK(b.state.contact.penalties == a.state.contact.penalties);
@@ -65,6 +68,8 @@ TEST_CASE("checkpoint: decode(encode(c)) == c") {
   CHECK(b.records[2].target == a.records[2].target);
   CHECK(b.records[1].iterations == 12);
   CHECK(b.records[2].relaxed == 2);
+  CHECK(b.records[1].retried);
+  CHECK(!b.records[2].retried);
   // Encoding is a function of the content: the same checkpoint gives the same bytes.
   CHECK(encode_checkpoint(b) == encode_checkpoint(a));
 }
