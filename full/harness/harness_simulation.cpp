@@ -198,7 +198,8 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       return false;
     }
     const auto t0 = SteadyClock::now();
-    const bool can_retry = settings_.retry_friction_secant_after != settings_.friction_secant_after;
+    const bool can_retry =
+        !contact_->symmetric() && settings_.retry_friction_secant_after != settings_.friction_secant_after;
     Eigen::VectorXd x_before;     // the step's start, for the retry (x and the contact memory are the
     ContactMemory memory_before;  // whole state a step starts from, as in a checkpoint)
     if (can_retry) x_before = x_, memory_before = contact_->memory();

@@ -90,8 +90,9 @@ struct HarnessRunSettings {
   /// ring flipped between slip one way and slip the other every iterate, the heddle swinging
   /// 0.13 mm along x. From the first iteration, the transition took 3 to 4 times the iterations.
   int friction_secant_after = 8;
-  /// A step that still fails after its cut-backs is tried once more from where it stopped with
-  /// friction's own tangent in slip throughout (-1, never the secant; RunReport::retried_steps).
+  /// A step that still fails after its cut-backs is tried once more from its start, with
+  /// friction's own tangent in slip throughout (-1, never the secant; RunReport::retried_steps;
+  /// not without friction, where the retry would repeat the first try).
   /// The secant is a fixed-point iteration: where the true state lies in slip with a slowly turning
   /// direction it crawls (measured on column 1 of interlock-28, pick 7, step 99: the residual stuck
   /// at 1.4e-3 N through 10 cut-backs, where Newton with the law's tangent converges at once).
