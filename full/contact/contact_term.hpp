@@ -100,8 +100,11 @@ class ContactTerm final : public Term {
   /// is flipped (starting configurations with an initial interpenetration, seed §5.3.1).
   void impose_side(int beam_a, int beam_b, const Eigen::Vector3d& direction);
   void clear_imposed_sides() { sides_.clear(), committed_.imposed_sides_cleared = true; }
-  /// Friction's tangent in slip from this Newton iteration on (ContactSettings::secant_slip_after).
-  void set_secant_slip_after(int iteration) { settings_.secant_slip_after = iteration; }
+  /// Friction's secant in slip from this Newton iteration on, and at most this many regenerations
+  /// per solve (ContactSettings::secant_slip_after, max_regenerations).
+  void set_strategy(int secant_slip_after, int max_regenerations) {
+    settings_.secant_slip_after = secant_slip_after, settings_.max_regenerations = max_regenerations;
+  }
   /// The state at the last converged step, and its restoration (checkpoint and resume).
   const ContactMemory& memory() const { return committed_; }
   void restore(const ContactMemory& m);

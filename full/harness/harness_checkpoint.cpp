@@ -91,12 +91,7 @@ ContactMemory get_contact(ByteReader& r) {
 void put_record(ByteWriter& w, const StepRecord& s) {
   w.put(s.step).put(s.pick).put(s.step_in_stage).put(s.stage_steps);
   w.put_vector(s.target).put_vector(s.z_top).put_vector(s.force).put_vector(s.eyelet_error);
-  w.put(s.iterations)
-      .put(s.cutbacks)
-      .put(s.contacts)
-      .put(s.seconds)
-      .put(s.relaxed)
-      .put(static_cast<std::uint8_t>(s.retried));
+  w.put(s.iterations).put(s.cutbacks).put(s.contacts).put(s.seconds).put(s.relaxed).put(s.retried);
 }
 StepRecord get_record(ByteReader& r) {
   StepRecord s;
@@ -104,7 +99,7 @@ StepRecord get_record(ByteReader& r) {
   s.target = r.get_vector<int>(), s.z_top = r.get_vector<double>();
   s.force = r.get_vector<double>(), s.eyelet_error = r.get_vector<double>();
   s.iterations = r.get<int>(), s.cutbacks = r.get<int>(), s.contacts = r.get<int>();
-  s.seconds = r.get<double>(), s.relaxed = r.get<int>(), s.retried = r.get<std::uint8_t>() != 0;
+  s.seconds = r.get<double>(), s.relaxed = r.get<int>(), s.retried = r.get<int>();
   return s;
 }
 

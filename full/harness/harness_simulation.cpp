@@ -198,28 +198,33 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       return false;
     }
     const auto t0 = SteadyClock::now();
-    const bool can_retry =
-        !contact_->symmetric() && settings_.retry_friction_secant_after != settings_.friction_secant_after;
-    Eigen::VectorXd x_before;     // the step's start, for the retry (x and the contact memory are the
-    ContactMemory memory_before;  // whole state a step starts from, as in a checkpoint)
-    if (can_retry) x_before = x_, memory_before = contact_->memory();
+    // The strategies a failed step is tried again with, from its start: those that differ from the
+    // first try in what this model uses (without friction the secant does not matter).
+    std::vector<const SolveStrategy*> retries;
+    for (const SolveStrategy& r : settings_.retry_strategies)
+      if (r.max_regenerations != settings_.max_regenerations ||
+          (!contact_->symmetric() && r.friction_secant_after != settings_.friction_secant_after))
+        retries.push_back(&r);
+    Eigen::VectorXd x_before;     // the step's start, for the retries (x and the contact memory are
+    ContactMemory memory_before;  // the whole state a step starts from, as in a checkpoint)
+    if (!retries.empty()) x_before = x_, memory_before = contact_->memory();
     PathResult res = path.follow(x_, (s - 1) * h, s * h);
-    bool retried = false;
-    if (!res.completed && can_retry) {
-      // Again from the step's start, not from its last converged sub-step: after the cut-backs that
-      // state has slipped its way into where the first tangent failed (measured: from there the
-      // retry cycled too, from the start it converged at once).
+    int retried = 0;
+    for (std::size_t k = 0; !res.completed && k < retries.size(); ++k) {
+      // From the step's start, not from its last converged sub-step: after the cut-backs that state
+      // has slipped its way into where the first try failed (measured: from there the retry cycled
+      // too, from the start it converged at once).
       x_ = x_before;
       contact_->restore(memory_before);
-      contact_->set_secant_slip_after(settings_.retry_friction_secant_after);
+      contact_->set_strategy(retries[k]->friction_secant_after, retries[k]->max_regenerations);
       const PathResult again = path.follow(x_, (s - 1) * h, s * h);
-      contact_->set_secant_slip_after(settings_.friction_secant_after);
+      contact_->set_strategy(settings_.friction_secant_after, settings_.max_regenerations);
       res.iterations += again.iterations, res.cutbacks += again.cutbacks, res.relaxed += again.relaxed;
       res.lambda = again.lambda, res.completed = again.completed;
       if (!again.completed) res.failure = again.failure;
-      retried = again.completed;
-      rep.retried_steps += retried;
+      if (again.completed) retried = static_cast<int>(k) + 1;
     }
+    rep.retried_steps += retried > 0;
     rep.iterations += res.iterations;
     rep.cutbacks += res.cutbacks;
     rep.relaxed_solves += res.relaxed;
@@ -227,7 +232,8 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       std::ostringstream msg;
       msg << st.name << ", step " << s << " of " << st.steps << ": Newton " << to_string(res.failure.status)
           << " at load factor " << res.lambda << " after " << res.cutbacks << " cut-backs"
-          << (can_retry ? " (tried twice: with friction's secant in slip, then with its own tangent)" : "")
+          << (retries.empty() ? ""
+                              : " (and " + std::to_string(retries.size()) + " retries from the step's start)")
           << "; residual history";
       for (double r : res.failure.residual_history)
         msg << ' ' << r;

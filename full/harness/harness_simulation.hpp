@@ -23,6 +23,7 @@
 ///   RunReport rep = sim.run([](const StepRecord& s) { print(s); });
 
 #include <Eigen/Core>
+#include <array>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -40,6 +41,12 @@
 #include "src/harness/harness_layout.hpp"
 
 namespace heddle::full {
+
+/// How a step's Newton solves treat friction and the contact set (HarnessRunSettings).
+struct SolveStrategy {
+  int friction_secant_after = 8;  ///< ContactSettings::secant_slip_after (-1: never)
+  int max_regenerations = 8;      ///< ContactSettings::max_regenerations (0: no limit)
+};
 
 struct HarnessRunSettings {
   /// Residual within 1e-5 of the force scale (a few 1e-5 N against heddle forces of 0.1 to 1 N, where
@@ -90,13 +97,16 @@ struct HarnessRunSettings {
   /// ring flipped between slip one way and slip the other every iterate, the heddle swinging
   /// 0.13 mm along x. From the first iteration, the transition took 3 to 4 times the iterations.
   int friction_secant_after = 8;
-  /// A step that still fails after its cut-backs is tried once more from its start, with
-  /// friction's own tangent in slip throughout (-1, never the secant; RunReport::retried_steps;
-  /// not without friction, where the retry would repeat the first try).
-  /// The secant is a fixed-point iteration: where the true state lies in slip with a slowly turning
-  /// direction it crawls (measured on column 1 of interlock-28, pick 7, step 99: the residual stuck
-  /// at 1.4e-3 N through 10 cut-backs, where Newton with the law's tangent converges at once).
-  int retry_friction_secant_after = -1;
+  /// A step that still fails after its cut-backs is tried again from its start with each of these
+  /// in turn until one converges (RunReport::retried_steps, StepRecord::retried); one that does not
+  /// differ from the first try in what the model uses is skipped (the secant without friction; set
+  /// both to the first try's to turn retries off).
+  /// Measured on interlock-28 (docs/harness-model.md, ninth session): friction's secant crawls where
+  /// the true state slides with a slowly turning direction (column 1, pick 7, step 99: converged with
+  /// the law's own tangent); some steps cycle between contact sets at 8 regenerations and converge
+  /// at 16 (column 4, pick 29, step 98; column 1, pick 10, step 67).
+  std::array<SolveStrategy, 2> retry_strategies = {{{.friction_secant_after = -1, .max_regenerations = 8},
+                                                    {.friction_secant_after = 8, .max_regenerations = 16}}};
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1
@@ -132,8 +142,8 @@ struct StepRecord {
   std::vector<double> force;         ///< vertical reaction at the top [N]
   std::vector<double> eyelet_error;  ///< eyelet height minus where a free heddle would put it [m]
   int iterations = 0, cutbacks = 0, contacts = 0;
-  int relaxed = 0;       ///< solves of this step accepted at the relaxed residual (NewtonSettings)
-  bool retried = false;  ///< converged only on the retry with friction's own tangent (HarnessRunSettings)
+  int relaxed = 0;  ///< solves of this step accepted at the relaxed residual (NewtonSettings)
+  int retried = 0;  ///< 0: converged at the first try; k: on the k-th of HarnessRunSettings::retry_strategies
   double seconds = 0;
 };
 
@@ -142,7 +152,7 @@ struct RunReport {
   std::string failure;  ///< where and why the run stopped, with the residual history
   int steps = 0, iterations = 0, cutbacks = 0;
   int relaxed_solves = 0;  ///< solves accepted at the relaxed residual (NewtonSettings::relaxed_acceptance)
-  int retried_steps = 0;   ///< steps that converged only on the retry (retry_friction_secant_after)
+  int retried_steps = 0;   ///< steps that converged only on a retry (retry_strategies)
   /// A run split by warp column (split_simulation.hpp): the smallest surface distance between two
   /// columns over its recorded steps [m], capped at the distance looked at; -1: not split.
   double column_clearance = -1;

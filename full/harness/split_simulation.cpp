@@ -172,7 +172,7 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
           m.eyelet_error[g] = r.eyelet_error[i];
         }
         m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
-        m.relaxed += r.relaxed, m.retried = m.retried || r.retried;
+        m.relaxed += r.relaxed, m.retried = std::max(m.retried, r.retried);
       }
       m.seconds = seconds_since(last_merge);
       last_merge = SteadyClock::now();

@@ -29,7 +29,7 @@ HarnessCheckpoint sample() {
     r.step = s, r.pick = 2, r.step_in_stage = s, r.stage_steps = 10;
     r.target = {1, 0}, r.z_top = {0.01 * s, -0.01}, r.force = {1.2, 0.8 + s}, r.eyelet_error = {1e-5, 2e-5};
     r.iterations = 10 + s, r.cutbacks = s % 2, r.contacts = 3, r.seconds = 0.25, r.relaxed = s - 1;
-    r.retried = s == 2;
+    r.retried = s == 2 ? 2 : 0;
     ck.records.push_back(r);
   }
   return ck;
@@ -68,8 +68,8 @@ TEST_CASE("checkpoint: decode(encode(c)) == c") {
   CHECK(b.records[2].target == a.records[2].target);
   CHECK(b.records[1].iterations == 12);
   CHECK(b.records[2].relaxed == 2);
-  CHECK(b.records[1].retried);
-  CHECK(!b.records[2].retried);
+  CHECK(b.records[1].retried == 2);
+  CHECK(b.records[2].retried == 0);
   // Encoding is a function of the content: the same checkpoint gives the same bytes.
   CHECK(encode_checkpoint(b) == encode_checkpoint(a));
 }
