@@ -100,13 +100,15 @@ struct HarnessRunSettings {
   /// A step that still fails after its cut-backs is tried again from its start with each of these
   /// in turn until one converges (RunReport::retried_steps, StepRecord::retried); one that does not
   /// differ from the first try in what the model uses is skipped (the secant without friction; set
-  /// both to the first try's to turn retries off).
+  /// all to the first try's to turn retries off).
   /// Measured on interlock-28 (docs/harness-model.md, ninth session): friction's secant crawls where
   /// the true state slides with a slowly turning direction (column 1, pick 7, step 99: converged with
   /// the law's own tangent); some steps cycle between contact sets at 8 regenerations and converge
-  /// at 16 (column 4, pick 29, step 98; column 1, pick 10, step 67).
-  std::array<SolveStrategy, 2> retry_strategies = {{{.friction_secant_after = -1, .max_regenerations = 8},
-                                                    {.friction_secant_after = 8, .max_regenerations = 16}}};
+  /// at 16 (column 4, pick 29, step 98; column 1, pick 10, step 67), others not at 16 but at 32 or
+  /// without a limit (column 4, pick 34, step 65; column 1, pick 10, step 69).
+  std::array<SolveStrategy, 3> retry_strategies = {{{.friction_secant_after = -1, .max_regenerations = 8},
+                                                    {.friction_secant_after = 8, .max_regenerations = 16},
+                                                    {.friction_secant_after = 8, .max_regenerations = 0}}};
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1
