@@ -191,6 +191,13 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     to.krylov_iterations += ls.krylov_iterations, to.lu_fallbacks += ls.lu_fallbacks;
   };
   auto add_timings = [&] { add_timings_to(rep); };
+  // The strategies a failed step is tried again with, from its start: those that differ from the
+  // first try in what this model uses (without friction the secant does not matter).
+  std::vector<const SolveStrategy*> retries;
+  for (const SolveStrategy& r : settings_.retry_strategies)
+    if (r.max_regenerations != settings_.max_regenerations ||
+        (!contact_->symmetric() && r.friction_secant_after != settings_.friction_secant_after))
+      retries.push_back(&r);
   for (int s = first_step; s <= st.steps; ++s) {
     if (stop_) {
       rep.failure = "stopped";
@@ -198,13 +205,6 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       return false;
     }
     const auto t0 = SteadyClock::now();
-    // The strategies a failed step is tried again with, from its start: those that differ from the
-    // first try in what this model uses (without friction the secant does not matter).
-    std::vector<const SolveStrategy*> retries;
-    for (const SolveStrategy& r : settings_.retry_strategies)
-      if (r.max_regenerations != settings_.max_regenerations ||
-          (!contact_->symmetric() && r.friction_secant_after != settings_.friction_secant_after))
-        retries.push_back(&r);
     Eigen::VectorXd x_before;     // the step's start, for the retries (x and the contact memory are
     ContactMemory memory_before;  // the whole state a step starts from, as in a checkpoint)
     if (!retries.empty()) x_before = x_, memory_before = contact_->memory();
