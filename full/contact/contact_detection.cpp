@@ -34,10 +34,33 @@ struct AxisPoint {
   Eigen::Vector3d r, tangent, d1, d2;
 };
 
-// Axis point of beam b at chain parameter p (node-index units along beam.nodes).
-AxisPoint axis_at(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, double p) {
+// The element (index along the beam) holding chain parameter p, kept within elements [lo, hi]: a
+// point at a node shared by elements e and e + 1 (p = 2e + 2) is on e + 1 unless hi = e. A point
+// confined to one element is evaluated there, tangent included, even at its ends.
+struct ElementRange {
+  int lo = 0, hi = std::numeric_limits<int>::max();
+};
+
+int element_of(const Beam& beam, double p, ElementRange range) {
   const int n_el = static_cast<int>(beam.elements.size());
-  const int e = std::clamp(static_cast<int>(std::floor(p / 2)), 0, n_el - 1);
+  return std::clamp(static_cast<int>(std::floor(p / 2)), std::max(range.lo, 0), std::min(range.hi, n_el - 1));
+}
+
+// Element e alone, or any (e < 0).
+ElementRange held(int e) {
+  return e < 0 ? ElementRange{} : ElementRange{e, e};
+}
+
+// The elements spanned by the chain parameters [p0, p1].
+ElementRange elements_spanned(double p0, double p1) {
+  const int lo = static_cast<int>(std::floor(p0 / 2));
+  return {lo, std::max(lo, static_cast<int>(std::ceil(p1 / 2)) - 1)};
+}
+
+// Axis point of beam b at chain parameter p (node-index units along beam.nodes).
+AxisPoint axis_at(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, double p,
+                  ElementRange range = {}) {
+  const int e = element_of(beam, p, range);
   const double xi = std::clamp(p - 2 * e - 1, -1.0, 1.0);
   const double N[3] = {0.5 * xi * (xi - 1), 1 - xi * xi, 0.5 * xi * (xi + 1)};
   const double dN[3] = {xi - 0.5, -2 * xi, xi + 0.5};
@@ -103,9 +126,9 @@ struct AxisJet {
   Eigen::Vector3d r, rp, rpp;
 };
 
-AxisJet axis_jet(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, double p) {
-  const int n_el = static_cast<int>(beam.elements.size());
-  const int e = std::clamp(static_cast<int>(std::floor(p / 2)), 0, n_el - 1);
+AxisJet axis_jet(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, double p,
+                 ElementRange range = {}) {
+  const int e = element_of(beam, p, range);
   const double xi = std::clamp(p - 2 * e - 1, -1.0, 1.0);
   const auto& nodes = m.elements()[beam.elements[e]].nodes;
   const Eigen::Vector3d r0 = x.segment<3>(9 * nodes[0]), r1 = x.segment<3>(9 * nodes[1]),
@@ -124,13 +147,14 @@ AxisJet axis_jet(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x,
 std::pair<double, double> closest_pair(const BeamModel& m, const Beam& A, const Beam& B,
                                        const Eigen::VectorXd& x, double pa, double a0, double a1, double b0,
                                        double b1) {
-  double pb = project(m, B, x, axis_at(m, A, x, pa).r, b0, b1);
+  const ElementRange ea = elements_spanned(a0, a1), eb = elements_spanned(b0, b1);
+  double pb = project(m, B, x, axis_at(m, A, x, pa, ea).r, b0, b1);
   for (int it = 0; it < 2; ++it) {
-    pa = project(m, A, x, axis_at(m, B, x, pb).r, a0, a1);
-    pb = project(m, B, x, axis_at(m, A, x, pa).r, b0, b1);
+    pa = project(m, A, x, axis_at(m, B, x, pb, eb).r, a0, a1);
+    pb = project(m, B, x, axis_at(m, A, x, pa, ea).r, b0, b1);
   }
   for (int it = 0; it < 20; ++it) {
-    const AxisJet ja = axis_jet(m, A, x, pa), jb = axis_jet(m, B, x, pb);
+    const AxisJet ja = axis_jet(m, A, x, pa, ea), jb = axis_jet(m, B, x, pb, eb);
     const Eigen::Vector3d d = ja.r - jb.r;
     Eigen::Vector2d g(d.dot(ja.rp), -d.dot(jb.rp));
     Eigen::Matrix2d H;
@@ -151,7 +175,8 @@ std::pair<double, double> closest_pair(const BeamModel& m, const Beam& A, const 
     }
     const double na = std::clamp(pa + step[0], a0, a1), nb = std::clamp(pb + step[1], b0, b1);
     // A Newton step must not lengthen the distance (away from the basin it is not convex).
-    if ((axis_at(m, A, x, na).r - axis_at(m, B, x, nb).r).squaredNorm() > d.squaredNorm() * (1 + 1e-12))
+    if ((axis_at(m, A, x, na, ea).r - axis_at(m, B, x, nb, eb).r).squaredNorm() >
+        d.squaredNorm() * (1 + 1e-12))
       break;
     const bool done = std::abs(na - pa) < 1e-12 && std::abs(nb - pb) < 1e-12;
     pa = na, pb = nb;
@@ -290,7 +315,45 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     const int samples = last_sample - first_sample + 1;
     struct Sample {
       double pa, pb, dist;
-      bool closest = false;  // a closest pair: both points follow in the tangent
+      bool closest = false;          // a closest pair: both points follow in the tangent
+      int held_a = -1, held_b = -1;  // a crossing's point held to this element of A, of B (-1: free)
+    };
+    // A crossing's points. Quadratic elements meet at an angle, and a yarn bent round a wire has
+    // its corner at a node: the distance along the yarn then has a minimum on each element astride
+    // the node, nearly equal. One point at the nearer one jumped to the other as the parts moved,
+    // its normal turning by the corner angle, and the contact set cycled between the two without
+    // end (interlock-28, docs/harness-model.md, tenth session). So where a neighbouring element of
+    // either beam has a minimum of its own inside it (not at the shared node), within the reach, it
+    // is a point too, and each of the two keeps its element of that beam: neither passes the node
+    // into the other. Otherwise the one point, free to slide past the node.
+    auto crossing_points = [&](const Sample& closest) {
+      std::vector<Sample> found{closest};
+      for (const bool on_a : {true, false}) {
+        const Beam& K = on_a ? A : B;  // the beam whose neighbouring elements are looked at
+        const double p = on_a ? closest.pa : closest.pb;
+        const int n_el = static_cast<int>(K.elements.size());
+        const int e = element_of(K, p, {});
+        for (const int en : {e - 1, e + 1}) {
+          if (en < 0 || en >= n_el) continue;
+          const double lo = 2.0 * en, hi = lo + 2;
+          Sample s = closest;
+          if (on_a) {
+            std::tie(s.pa, s.pb) = closest_pair(model, A, B, x, std::clamp(p, lo, hi), lo, hi, q0, q1);
+          } else {
+            std::tie(s.pb, s.pa) = closest_pair(model, B, A, x, std::clamp(p, lo, hi), lo, hi, z.a0, z.a1);
+          }
+          if (!(std::abs((on_a ? s.pa : s.pb) - lo - 1) < 1 - 1e-9)) continue;  // at the node: no own minimum
+          (on_a ? s.held_a : s.held_b) = en;
+          s.dist =
+              (axis_at(model, B, x, s.pb, held(s.held_b)).r - axis_at(model, A, x, s.pa, held(s.held_a)).r)
+                  .norm();
+          if (!(s.dist < reach)) continue;
+          if (on_a ? found[0].held_a < 0 : found[0].held_b < 0)
+            (on_a ? found[0].held_a : found[0].held_b) = e;
+          found.push_back(s);
+        }
+      }
+      return found;
     };
     auto flush = [&](std::vector<Sample>& run) {
       if (run.empty()) return;
@@ -325,7 +388,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       }
       std::vector<Sample> points = run;
       if (crossing) {
-        points = {closest};
+        points = crossing_points(closest);
       } else {
         // Along a wrap the samples keep their material place, so the closest approach would jump
         // from sample to sample where the gap is U-shaped (a yarn in the crown of an eyelet ring):
@@ -353,7 +416,8 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       }
       const double dp = 1.0 / per_node;
       for (const Sample& s : points) {
-        const AxisPoint a = axis_at(model, A, x, s.pa), b = axis_at(model, B, x, s.pb);
+        const AxisPoint a = axis_at(model, A, x, s.pa, held(s.held_a)),
+                        b = axis_at(model, B, x, s.pb, held(s.held_b));
         Eigen::Vector3d d = b.r - a.r;
         Eigen::Vector3d n;
         if (d.norm() > 1e-3 * (Ra + Rb)) {
@@ -385,7 +449,9 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
                        s.pb,
                        dp,
                        crossing || s.closest,
-                       flipped});
+                       flipped,
+                       s.held_a >= 0,
+                       s.held_b >= 0});
       }
       run.clear();
     };

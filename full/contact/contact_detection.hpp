@@ -14,9 +14,12 @@
 ///    neighbours also within that plus half a sample interval (so that a crossing between two
 ///    samples is seen).
 /// 4. Each run of kept samples has its closest pair of axis points (Newton on the squared distance
-///    from its nearest sample). It is a crossing, one point there, when the tangents cross at more
-///    than 30° and the distance along S rises by more than R_min within 1.25 times the half-length of
-///    two crossing cylinders, 1.25 √(2 d R_min + R_min²)/sin φ, on both sides. Otherwise (a yarn along
+///    from its nearest sample). It is a crossing when the tangents cross at more than 30° and the
+///    distance along S rises by more than R_min within 1.25 times the half-length of two crossing
+///    cylinders, 1.25 √(2 d R_min + R_min²)/sin φ, on both sides. A crossing is one point there,
+///    and where an axis has a corner at a node (a yarn bent round a wire) so that the neighbouring
+///    element has a minimum of its own inside it, a point there too, each then held to its element
+///    of that axis. Otherwise (a yarn along
 ///    a ring, over a cylinder) every kept sample is a point, each strict local minimum of the
 ///    sampled distance replaced by the closest pair near it.
 /// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
@@ -66,6 +69,8 @@ struct DetectedContact {
   double spacing = 0;      ///< sample spacing there, same units
   bool crossing = false;   ///< a crossing's closest pair (both points follow), else a wrap's sample
   bool flipped = false;    ///< n points against B − A's axes: B has passed through A (imposed side)
+  bool held_a = false;     ///< a crossing's point held to its element of A (a corner astride a node)
+  bool held_b = false;     ///< the same on B
 };
 
 std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,

@@ -297,3 +297,55 @@ TEST_CASE("a shallow crossing's point is the exact closest pair, wherever the sa
     CHECK(states[0].point.y() == Approx(0).margin(1e-12));
   }
 }
+
+TEST_CASE("a yarn bent round a wire at a node has a point on each element astride the corner",
+          "[full][contact_detection]") {
+  // The yarn (radius 0.5 mm) is two straight legs in the x-z plane meeting at a node at the origin,
+  // each bent down by θ = 6° from the x axis; the wire (radius 0.25 mm, along y) lies inside the
+  // bend, its axis at (x_w, -d). Each leg's closest point to the wire's axis is the foot of the
+  // perpendicular, inside the leg, at distance d_k = |(x_w, -d) · n_k| with n_k the leg's normal:
+  // two minima astride the node. One point at the nearer jumped to the other as the wire moved,
+  // and Newton cycled between the two sets (docs/harness-model.md, tenth session). Both must be
+  // points, each at its closed-form place and gap, and held to its own element. Both ways round:
+  // the yarn sampled (wire elements as long as the yarn's), and the wire sampled (10 mm elements).
+  const double Ry = 0.5e-3, Rw = 0.25e-3, theta = 6 * std::numbers::pi / 180, d = 0.73e-3;
+  const double h = 0.25e-3;  // yarn node interval along x
+  for (const double wire_node_interval : {0.4e-3, 10e-3})
+    for (const double x_w : {0.0, 0.02e-3, -0.03e-3}) {
+      BeamModel model;
+      const int wire =
+          model.add_property("wire", SectionMoments::circle(Rw), {.young = 200e9, .poisson = 0.3});
+      const int tow = model.add_property("yarn", SectionMoments::circle(Ry), {.young = 10e9, .poisson = 0.3});
+      std::vector<Eigen::Vector3d> points, hints;
+      for (int k = -16; k <= 16; ++k) {
+        points.emplace_back(k * h * std::cos(theta), 0, -std::abs(k) * h * std::sin(theta));
+        hints.emplace_back(0, 1, 0);
+      }
+      model.add_beam_through("yarn", points, hints, tow);
+      const double half = 6 * wire_node_interval;
+      model.add_straight_beam("wire", {x_w, -half, -d}, {x_w, half, -d}, {1, 0, 0}, 6, wire);
+      ContactTerm contact(model, {.detection = {}});
+      contact.regenerate(model.reference());
+      std::vector<ContactState> touching;
+      for (const ContactState& c : contact.states(model.reference()))
+        if (c.gap < 0) touching.push_back(c);
+      INFO("wire node interval " << wire_node_interval << ", wire at x = " << x_w);
+      REQUIRE(touching.size() == 2);
+      std::sort(touching.begin(), touching.end(),
+                [](const ContactState& p, const ContactState& q) { return p.point.x() < q.point.x(); });
+      for (int k = 0; k < 2; ++k) {
+        // Leg k: direction t = (±cos θ, 0, -sin θ) from the origin; the foot of the wire's axis point
+        // c = (x_w, 0, -d) on it is at s = c · t, the distance |c - s t|.
+        const double sign = k == 0 ? -1 : 1;
+        const Eigen::Vector3d t(sign * std::cos(theta), 0, -std::sin(theta)), c(x_w, 0, -d);
+        const double s = c.dot(t);
+        REQUIRE(s > 0);  // inside the leg: a minimum of its own
+        const Eigen::Vector3d foot = s * t;
+        CHECK(touching[k].gap == Approx((c - foot).norm() - Ry - Rw).margin(1e-10));
+        // Its normal is along the common perpendicular, foot to wire axis (A to B, either way).
+        CHECK(std::abs(touching[k].normal.dot((c - foot).normalized())) == Approx(1).margin(1e-12));
+        // On the leg's side of the corner.
+        CHECK(sign * touching[k].point.x() > 0);
+      }
+    }
+}
