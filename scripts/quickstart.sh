@@ -53,7 +53,11 @@ case "${1:-}" in
     install_missing
     # Line tables only (-g1): the sanitizers' stack traces keep files and lines, and the build takes a
     # quarter less time than with -g (measured on one test file: 14.5 s against 19.7 s).
-    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+    # -O1, not -O2 (the same in CMakePresets.json's asan preset): the same instrumentation and tests,
+    # measured -j1 on the 2-core machine: build 1603 s at -O2, 916 s at -O1 (Eigen's BDCSVD in
+    # training/pod.cpp alone 136 s -> 61 s, Catch2's main 99 s -> 73 s); the ASan tests
+    # are not slower (269 s at -O2, 236 s at -O1, ctest -j1).
+    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
       -DHEDDLE_SANITIZE=ON -DHEDDLE_BUILD_BENCH=OFF
     # The Catch2 heddle verification (several geometries, 2 minutes under ASan) is left to the release
     # run: its code is exercised under ASan by `cli: verify heddle --json` and the simulate tests.
