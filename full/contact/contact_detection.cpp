@@ -317,6 +317,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
       double pa, pb, dist;
       bool closest = false;          // a closest pair: both points follow in the tangent
       int held_a = -1, held_b = -1;  // a crossing's point held to this element of A, of B (-1: free)
+      int stop_a = 0, stop_b = 0;    // ... at which of its ends (DetectedContact::stop_a)
     };
     // A crossing's points. Quadratic elements meet at an angle, and a yarn bent round a wire has
     // its corner at a node: the distance along the yarn then has a minimum on each element astride
@@ -348,8 +349,11 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
               (axis_at(model, B, x, s.pb, held(s.held_b)).r - axis_at(model, A, x, s.pa, held(s.held_a)).r)
                   .norm();
           if (!(s.dist < reach)) continue;
+          // Each stops at the node they share, and may still run past its other end.
+          (on_a ? s.stop_a : s.stop_b) = en > e ? kStopBelow : kStopAbove;
           if (on_a ? found[0].held_a < 0 : found[0].held_b < 0)
             (on_a ? found[0].held_a : found[0].held_b) = e;
+          (on_a ? found[0].stop_a : found[0].stop_b) |= en > e ? kStopAbove : kStopBelow;
           found.push_back(s);
         }
       }
@@ -450,8 +454,8 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
                        dp,
                        crossing || s.closest,
                        flipped,
-                       s.held_a >= 0,
-                       s.held_b >= 0});
+                       s.stop_a,
+                       s.stop_b});
       }
       run.clear();
     };

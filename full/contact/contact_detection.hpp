@@ -59,6 +59,8 @@ struct DetectionSettings {
 /// Imposed sides: for the beam pair (a, b) with a < b, the direction along which b lies from a.
 using ImposedSides = std::map<std::pair<int, int>, Eigen::Vector3d>;
 
+inline constexpr int kStopAbove = 1, kStopBelow = 2;
+
 /// A contact point found by detection, before laws and history.
 struct DetectedContact {
   int beam_a = 0, beam_b = 0;  ///< A is the sampled beam of the zone
@@ -69,8 +71,10 @@ struct DetectedContact {
   double spacing = 0;      ///< sample spacing there, same units
   bool crossing = false;   ///< a crossing's closest pair (both points follow), else a wrap's sample
   bool flipped = false;    ///< n points against B − A's axes: B has passed through A (imposed side)
-  bool held_a = false;     ///< a crossing's point held to its element of A (a corner astride a node)
-  bool held_b = false;     ///< the same on B
+  /// A crossing's point astride a node from another (a corner): the ends of its element of A past
+  /// which it must not run (kStopAbove: ξ = 1, kStopBelow: ξ = −1; 0: free).
+  int stop_a = 0;
+  int stop_b = 0;  ///< the same on B
 };
 
 std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,

@@ -131,14 +131,14 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
     Element e{d, contact_map_axis(element_nodes(model_, d.a.element), d.a, element_nodes(model_, d.b.element),
                                   d.b, radius_sum, d.crossing, d.flipped)};
     // Past an element end into the neighbour's span by half an element, where there is a neighbour;
-    // a crossing's point held to its element stays on it (the neighbour has its own point).
-    auto reach = [this](int element, bool held, double& lo, double& hi) {
+    // a crossing's point stops at a node it shares with another point (the neighbour's own).
+    auto reach = [this](int element, int stop, double& lo, double& hi) {
       const Beam& beam = model_.beams()[model_.elements()[element].beam];
-      lo = held || beam.elements.front() == element ? -1.0 : -1.5;
-      hi = held || beam.elements.back() == element ? 1.0 : 1.5;
+      lo = (stop & kStopBelow) || beam.elements.front() == element ? -1.0 : -1.5;
+      hi = (stop & kStopAbove) || beam.elements.back() == element ? 1.0 : 1.5;
     };
-    reach(d.a.element, d.held_a, e.map.xi_min_a, e.map.xi_max_a);
-    reach(d.b.element, d.held_b, e.map.xi_min_b, e.map.xi_max_b);
+    reach(d.a.element, d.stop_a, e.map.xi_min_a, e.map.xi_max_a);
+    reach(d.b.element, d.stop_b, e.map.xi_min_b, e.map.xi_max_b);
     // Elastic slip from the nearest element of the last converged step on the same beam pair,
     // turned into the new tangent plane with its length kept.
     if (auto it = committed_.history.find({d.beam_a, d.beam_b});
