@@ -36,7 +36,7 @@ struct AxisPoint {
 
 // The element (index along the beam) holding chain parameter p, kept within elements [lo, hi]: a
 // point at a node shared by elements e and e + 1 (p = 2e + 2) is on e + 1 unless hi = e. A point
-// confined to one element is evaluated there, tangent included, even at its ends.
+// kept to one element is evaluated there, tangent included, even at its ends.
 struct ElementRange {
   int lo = 0, hi = std::numeric_limits<int>::max();
 };

@@ -18,9 +18,9 @@
 ///    distance along S rises by more than R_min within 1.25 times the half-length of two crossing
 ///    cylinders, 1.25 √(2 d R_min + R_min²)/sin φ, on both sides. A crossing is one point there,
 ///    and where an axis has a corner at a node (a yarn bent round a wire) so that the neighbouring
-///    element has a minimum of its own inside it, a point there too, each then held to its element
-///    of that axis. Otherwise (a yarn along
-///    a ring, over a cylinder) every kept sample is a point, each strict local minimum of the
+///    element has a minimum of its own inside it, a point there too; neither of the two then runs
+///    past the node they share (DetectedContact::stop_a). Otherwise (a yarn along a ring, over a
+///    cylinder) every kept sample is a point, each strict local minimum of the
 ///    sampled distance replaced by the closest pair near it.
 /// 5. At each point the normal n points from A's axis point to B's (A = S); if they nearly coincide,
 ///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
@@ -59,6 +59,7 @@ struct DetectionSettings {
 /// Imposed sides: for the beam pair (a, b) with a < b, the direction along which b lies from a.
 using ImposedSides = std::map<std::pair<int, int>, Eigen::Vector3d>;
 
+/// DetectedContact::stop_a, stop_b: a point must not run past ξ = 1 (kStopAbove), ξ = −1 (kStopBelow).
 inline constexpr int kStopAbove = 1, kStopBelow = 2;
 
 /// A contact point found by detection, before laws and history.

@@ -306,7 +306,8 @@ TEST_CASE("a yarn bent round a wire at a node has a point on each element astrid
   // perpendicular, inside the leg, at distance d_k = |(x_w, -d) · n_k| with n_k the leg's normal:
   // two minima astride the node. One point at the nearer jumped to the other as the wire moved,
   // and Newton cycled between the two sets (docs/harness-model.md, tenth session). Both must be
-  // points, each at its closed-form place and gap, and held to its own element. Both ways round:
+  // points, one each side of the node, each at its leg's closed-form gap and along its common
+  // perpendicular. Both ways round:
   // the yarn sampled (wire elements as long as the yarn's), and the wire sampled (10 mm elements).
   const double Ry = 0.5e-3, Rw = 0.25e-3, theta = 6 * std::numbers::pi / 180, d = 0.73e-3;
   const double h = 0.25e-3;  // yarn node interval along x
