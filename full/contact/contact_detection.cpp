@@ -248,6 +248,16 @@ std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
   return out;
 }
 
+// The enclosure that pairs beams a and b (one inner, the other a part of its loop), if any.
+const Enclosure* enclosure_of(const DetectionSettings& settings, int a, int b) {
+  for (const Enclosure& e : settings.enclosures) {
+    const int other = e.inner_beam == a ? b : (e.inner_beam == b ? a : -1);
+    if (other >= 0 && std::find(e.loop_beams.begin(), e.loop_beams.end(), other) != e.loop_beams.end())
+      return &e;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,
@@ -436,7 +446,13 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
             !near_free_end(B, z.beam_b, s.pb, settings.joined_ends)) {
           Eigen::Vector3d side = Eigen::Vector3d::Zero();  // along which B lies from A; zero: unknown
           const auto key = std::minmax(z.beam_a, z.beam_b);
-          if (auto it = sides.find({key.first, key.second}); it != sides.end())
+          if (const Enclosure* e = enclosure_of(settings, z.beam_a, z.beam_b)) {
+            // Outward from the loop's centre through the loop part's point: B lies that way from A
+            // when B is the loop part, the other way when A is.
+            const Eigen::Vector3d centre =
+                0.5 * (x.segment<3>(9 * e->centre_node_a) + x.segment<3>(9 * e->centre_node_b));
+            side = e->inner_beam == z.beam_a ? Eigen::Vector3d(b.r - centre) : Eigen::Vector3d(centre - a.r);
+          } else if (auto it = sides.find({key.first, key.second}); it != sides.end())
             side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
           else if (settings.side_of)
             side = settings.side_of(z.beam_a, z.beam_b, s.pa, s.pb);

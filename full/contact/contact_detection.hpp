@@ -26,7 +26,9 @@
 ///    the common perpendicular of the tangents; a side imposed for the beam pair flips n onto that
 ///    side (starting configurations, seed §5.3.1), and so does a remembered one; neither applies
 ///    within half a node interval of a beam's free end, where n turns round the end as the other
-///    beam goes past (a joined end, DetectionSettings::joined_ends, keeps its sides). The particles are the
+///    beam goes past (a joined end, DetectionSettings::joined_ends, keeps its sides). A beam threaded
+///    through a loop (DetectionSettings::enclosures) has its side from the loop's centre, before
+///    any imposed or remembered one. The particles are the
 ///    section boundary points facing each other along n.
 
 #include <Eigen/Core>
@@ -42,6 +44,18 @@
 
 namespace heddle::full {
 
+/// A beam threaded through a closed loop (a warp yarn through its heddle's eyelet): the loop's parts
+/// lie outward of the inner beam, seen from the loop's centre (the midpoint of two of its nodes), so
+/// a normal from the inner beam to a loop part (or back) that points against the outward direction
+/// there is flipped as an imposed side is. It is always in force: a real eyelet is closed, and a
+/// yarn that Newton moves across its wire must be pushed back in, not let out (docs/harness-model.md,
+/// eleventh session).
+struct Enclosure {
+  int inner_beam = 0;
+  std::vector<int> loop_beams;
+  int centre_node_a = 0, centre_node_b = 0;
+};
+
 struct DetectionSettings {
   double margin = 0;              ///< search distance beyond the two radii [m]; 0: the smallest radius
   double spacing_fraction = 0.5;  ///< point spacing along a zone / the smaller radius
@@ -54,6 +68,8 @@ struct DetectionSettings {
   /// step 5 is only at free ends. At a joined end the structure goes on (a heddle's rod into its
   /// struts), so a point cannot go round it, and a side there is what keeps a yarn out of the frame.
   std::set<std::pair<int, int>> joined_ends;
+  /// Enclosed beams; their sides come before imposed and remembered ones.
+  std::vector<Enclosure> enclosures;
 };
 
 /// Imposed sides: for the beam pair (a, b) with a < b, the direction along which b lies from a.

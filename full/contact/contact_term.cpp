@@ -158,28 +158,8 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
   elements_ = std::move(fresh);
   x_regenerated_ = x;
 
-  // Penalty per beam pair: raise it where the largest penetration exceeds the allowed one, aiming at
-  // half of it (the force at equilibrium is set by the loads, not by k).
-  if (!settings_.adapt_at_solve_start_only || regenerations_ == 0) {
-    std::map<PairKey, std::pair<double, double>> worst;  // pair -> (penetration, force)
-    for (const Element& e : elements_) {
-      const ContactResponse c = evaluate(e, x, nullptr, nullptr);
-      // A point pushed back from the wrong side, or deeper than the smaller radius, is an iterate in
-      // transit (a part that moved through another), not a penetration the penalty should answer.
-      if (e.where.flipped || -c.gap > min_radius(e.where.beam_a, e.where.beam_b)) continue;
-      auto& w = worst[std::minmax(e.where.beam_a, e.where.beam_b)];
-      if (-c.gap > w.first) w = {-c.gap, c.normal_force};
-    }
-    for (const auto& [key, w] : worst) {
-      const double allowed = allowed_penetration(key.first, key.second);
-      if (w.first > allowed && w.second > 0) {
-        const double g0 = settings_.regularization_fraction * allowed;
-        double& k = penalties_.try_emplace(key, default_penalty_).first->second;
-        k = std::max(k, std::min(settings_.max_penalty_growth * k,
-                                 penalty_for_penetration(w.second, 0.5 * allowed, g0)));
-      }
-    }
-  }
+  if (!settings_.adapt_at_convergence && (!settings_.adapt_at_solve_start_only || regenerations_ == 0))
+    adapt_penalties(x, false);
 
   std::uint64_t h = 1469598103934665603ull;
   for (const Element& e : elements_)
@@ -187,6 +167,33 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
       h = (h ^ static_cast<std::uint64_t>(n)) * 1099511628211ull;
   revision_ = h;
   regeneration_seconds_ += seconds_since(t0);
+}
+
+void ContactTerm::adapt_penalties(const Eigen::VectorXd& x, bool lower) {
+  // Per beam pair: raise the penalty where the largest penetration exceeds the allowed one, aiming
+  // at half of it (the force at equilibrium is set by the loads, not by k); with `lower`, lower it
+  // the same way where the largest penetration is under a quarter of the allowed one, not below
+  // the initial penalty. Each change is at most max_penalty_growth.
+  std::map<PairKey, std::pair<double, double>> worst;  // pair -> (penetration, force)
+  for (const Element& e : elements_) {
+    const ContactResponse c = evaluate(e, x, nullptr, nullptr);
+    // A point pushed back from the wrong side, or deeper than the smaller radius, is an iterate in
+    // transit (a part that moved through another), not a penetration the penalty should answer.
+    if (e.where.flipped || -c.gap > min_radius(e.where.beam_a, e.where.beam_b)) continue;
+    auto& w = worst[std::minmax(e.where.beam_a, e.where.beam_b)];
+    if (-c.gap > w.first) w = {-c.gap, c.normal_force};
+  }
+  for (const auto& [key, w] : worst) {
+    const double allowed = allowed_penetration(key.first, key.second);
+    if (!(w.second > 0)) continue;
+    const double g0 = settings_.regularization_fraction * allowed;
+    const double target = penalty_for_penetration(w.second, 0.5 * allowed, g0);
+    double& k = penalties_.try_emplace(key, default_penalty_).first->second;
+    if (w.first > allowed)
+      k = std::max(k, std::min(settings_.max_penalty_growth * k, target));
+    else if (lower && w.first < 0.25 * allowed && k > default_penalty_)
+      k = std::max({default_penalty_, k / settings_.max_penalty_growth, target});
+  }
 }
 
 double ContactTerm::step_limit(const Eigen::VectorXd& x, const Eigen::VectorXd& dx) const {
@@ -240,6 +247,7 @@ void ContactTerm::assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r,
 }
 
 void ContactTerm::commit_step(const Eigen::VectorXd& x) {
+  if (settings_.adapt_at_convergence) adapt_penalties(x, true);
   committed_.penalties = penalties_;
   committed_.history.clear();
   // The side of every contact point closer than the smallest radius, by its material place on the

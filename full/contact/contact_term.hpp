@@ -55,6 +55,15 @@ struct ContactSettings {
   /// Adapt penalties only at the first regeneration of a Newton solve (from the last converged
   /// state), not at every one: a penalty that changes between iterations changes the residual.
   bool adapt_at_solve_start_only = false;
+  /// Adapt penalties only when a step converges (commit_step), from the equilibrium it converged to
+  /// with its own contact set, never at a regeneration; and lower a penalty too, towards the
+  /// initial one, where the pair's deepest point has less than a quarter of the allowed
+  /// penetration. A regeneration's penetrations include points that the converged set did not
+  /// have (a closest point that moved on to another element): answered by a higher penalty at
+  /// every solve start, one pair of interlock-28's column 4 had its penalty doubled 14 times, to
+  /// 2e7 N/m against 5e3 to 3e5 N/m for the others, and Newton then bounced that contact open and
+  /// shut with 300 N residuals (docs/harness-model.md, eleventh session).
+  bool adapt_at_convergence = false;
   /// At most this factor of penalty growth per adaptation: a pair found deep at a solve's start
   /// would otherwise have its force multiplied at once (measured: 13 times, 290 N of residual).
   double max_penalty_growth = 100;
@@ -151,6 +160,8 @@ class ContactTerm final : public Term {
   ContactResponse evaluate(const Element& e, const Eigen::VectorXd& x, ContactVector* r,
                            ContactMatrix* K) const;
   double min_radius(int a, int b) const;
+  /// Raises (and with `lower`, lowers) each beam pair's penalty from its elements' penetrations at x.
+  void adapt_penalties(const Eigen::VectorXd& x, bool lower);
 
   const BeamModel& model_;
   ContactSettings settings_;

@@ -69,7 +69,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
                      .secant_slip_after = settings.friction_secant_after,
                      .initial_penalty = settings.initial_penalty,
                      .max_regenerations = settings.max_regenerations,
-                     .adapt_at_solve_start_only = true,
+                     .adapt_at_convergence = true,
                      .max_penalty_growth = settings.max_penalty_growth,
                      .detection = {}};
   std::vector<int> owner = heddle_of_beam_;
@@ -88,7 +88,25 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
   // lateral stiffness of about 10 N/m) is not held back: measured on cases/single-heddle, 4,284
   // Newton iterations instead of 7,201 with the 0.25 mm absolute cap alone (docs/benchmarks.md).
   if (settings_.newton.max_correction == 0) settings_.newton.max_correction = settings_.max_motion_per_solve;
+  // The residual is judged against the loads the case applies, not against a solve's first
+  // residual: moving a heddle top 1 mm on its steel rod starts a solve at about 500 N, which made
+  // the test 5e-3 N (5e-2 N relaxed), a quarter of a yarn's pull on its heddle; interlock-28's
+  // column 4 accepted a step at 0.02 N with its top yarn halfway through a ring's wire.
+  if (settings_.newton.force_scale == 0)
+    settings_.newton.force_scale = c.heddle.spring_force + c.yarn.tension;
   cs.detection.skip = [owner](int a, int b) { return owner[a] >= 0 && owner[a] == owner[b]; };
+  // Each yarn is threaded through its heddle's eyelet, the two rings, round the eyelet's centre
+  // (midway between the crowns). Without it a yarn pushed down on by a lowering ring could end up
+  // on top of the ring's wire: interlock-28's columns 1 and 4 each lost a yarn that way
+  // (docs/harness-model.md, eleventh session).
+  if (settings_.enclose_yarns)
+    for (const LayoutYarn& y : layout.yarns) {
+      const LayoutHeddle& h = layout.heddles[y.heddle];
+      cs.detection.enclosures.push_back({.inner_beam = y.beam,
+                                         .loop_beams = {h.ring_up, h.ring_down},
+                                         .centre_node_a = crown_up_[y.heddle],
+                                         .centre_node_b = crown_down_[y.heddle]});
+    }
   contact_ = std::make_unique<ContactTerm>(model_, cs);
   for (const LayoutSide& s : layout.sides)
     contact_->impose_side(s.part_beam, s.yarn_beam, s.direction);

@@ -49,7 +49,8 @@ struct SolveStrategy {
 };
 
 struct HarnessRunSettings {
-  /// Residual within 1e-5 of the force scale (a few 1e-5 N against heddle forces of 0.1 to 1 N, where
+  /// Residual within 1e-5 of the force scale, the spring force plus the warp tension unless
+  /// newton.force_scale is set (a few 1e-5 N against heddle forces of 0.1 to 1 N, where
   /// the stiff steel parts leave a round-off floor near 1e-6 of it), increments within 10 nm.
   /// A solve stuck at the iteration limit within 10 times the residual criterion (a limit cycle of
   /// a few 1e-5 to 1e-4 N, from contact onset or a stick/slip switch on a fixed contact set) is
@@ -131,6 +132,10 @@ struct HarnessRunSettings {
   /// about its axis, which only the cord's torsion resists). With both holds two-heddles takes 495
   /// Newton iterations instead of 1,399 and single-heddle 3,263 instead of 4,284 (Status).
   bool hold_bottom_directors = true;
+  /// Keep each yarn inside its heddle's eyelet: a contact normal between a yarn and its own
+  /// heddle's rings that points against the outward direction from the eyelet's centre is flipped
+  /// (DetectionSettings::enclosures), as a real closed eyelet keeps its yarn.
+  bool enclose_yarns = true;
   int first_pick = 1, last_pick = -1;  ///< 1-based range of picks to run (-1: to the end)
 };
 

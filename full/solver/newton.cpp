@@ -184,7 +184,9 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     double reaction = 0;
     for (const PrescribedDof& p : problem_.prescribed())
       reaction += r[p.dof] * r[p.dof];
-    res.reference_force = std::max({res.reference_force, std::sqrt(reaction), first_norm});
+    res.reference_force = settings_.force_scale > 0
+                              ? settings_.force_scale
+                              : std::max({res.reference_force, std::sqrt(reaction), first_norm});
     const double criterion =
         settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
     const bool residual_ok = norm <= criterion;

@@ -7,11 +7,11 @@
 /// with SuiteSparse and updates x. Convergence needs both
 ///
 ///     ‖R_free‖₂ <= residual_tolerance · F_ref + residual_floor + F_roundoff
-///     (F_ref: the larger of the reactions and the first residual; F_roundoff = 10 ε ‖(K_ii |x_i|)_i‖₂
-///     over free DOFs, the residual that representing x in double precision alone produces, large
-///     when EA ≫ the loads and the mesh is fine). Once ‖R‖ is at F_roundoff the correction is noise and
-///     the increment test is waived.
-///     ‖Δx‖∞ <= increment_tolerance     (positions divided by the problem's length scale)
+///     (F_ref: the larger of the reactions and the first residual, or NewtonSettings::force_scale; F_roundoff
+///     = 10 ε ‖(K_ii |x_i|)_i‖₂ over free DOFs, the residual that representing x in double precision alone
+///     produces, large when EA ≫ the loads and the mesh is fine). Once ‖R‖ is at F_roundoff the correction is
+///     noise and the increment test is waived. ‖Δx‖∞ <= increment_tolerance     (positions divided by the
+///     problem's length scale)
 ///
 /// Non-convergence is a returned status (never an exception, never NaN in x): the caller cuts back.
 ///
@@ -35,8 +35,13 @@ namespace heddle::full {
 
 struct NewtonSettings {
   int max_iterations = 30;
-  double residual_tolerance = 1e-9;   ///< relative to the force scale F_ref
-  double residual_floor = 1e-12;      ///< absolute [N]
+  double residual_tolerance = 1e-9;  ///< relative to the force scale F_ref
+  double residual_floor = 1e-12;     ///< absolute [N]
+  /// F_ref fixed to this force [N] when > 0, instead of the larger of the reactions and the first
+  /// residual: where a solve starts by moving a prescribed DOF of a stiff part (a heddle top on its
+  /// steel rod), its first residual is an artefact of hundreds of newtons that says nothing about the
+  /// forces at equilibrium (docs/harness-model.md, eleventh session).
+  double force_scale = 0;
   double increment_tolerance = 1e-9;  ///< on ‖Δx‖∞, positions scaled by the length scale
   double divergence_factor = 1e10;    ///< residual growth over the first one that counts as divergence
   /// A solve that reaches max_iterations is accepted at its smallest-residual iterate when that

@@ -73,6 +73,61 @@ TEST_CASE("a yarn lying along a curved ring gets contact points all along the ar
   CHECK(last - first > 0.9 * span);
 }
 
+TEST_CASE("a yarn threaded through a ring is pushed back in when it has crossed the wire",
+          "[full][contact_detection]") {
+  // Upper half of an eyelet ring: a semicircle of radius 3 mm in the y-z plane (wire radius
+  // 0.25 mm), centre at the origin midway between its end nodes. A yarn (radius 0.5 mm) along x at
+  // height z crosses it at its crown. Inside (z = 3 − 0.75 + 0.01 mm) the normal from the yarn to
+  // the ring is +z with a gap of −10 μm, enclosed or not. Outside (z = 3.2 mm, the yarn's axis
+  // 0.2 mm past the wire's) detection alone pushes the yarn out (normal −z, gap 0.2 − 0.75 mm);
+  // enclosed, the normal is flipped to +z, outward from the centre, and the gap is −(0.2 + 0.75) mm.
+  const double rho = 3e-3, a = 0.25e-3, b = 0.5e-3;
+  for (const bool outside : {false, true})
+    for (const bool enclosed : {false, true}) {
+      const double z = outside ? rho + 0.2e-3 : rho - (a + b) + 1e-5;
+      BeamModel model;
+      const int wire =
+          model.add_property("ring", SectionMoments::circle(a), {.young = 200e9, .poisson = 0.3});
+      const int tow = model.add_property("yarn", SectionMoments::circle(b), {.young = 10e9, .poisson = 0.3});
+      std::vector<Eigen::Vector3d> ring;
+      for (int k = 0; k <= 14; ++k) {
+        const double t = std::numbers::pi * k / 14;
+        ring.emplace_back(0, rho * std::cos(t), rho * std::sin(t));
+      }
+      const Beam r = model.add_beam_through(
+          "ring", ring, std::vector<Eigen::Vector3d>(ring.size(), Eigen::Vector3d::UnitX()), wire);
+      model.add_straight_beam("yarn", {-0.01, 0, z}, {0.01, 0, z}, {0, 0, 1}, 20, tow);
+      DetectionSettings detection;
+      if (enclosed)
+        detection.enclosures.push_back({.inner_beam = 1,
+                                        .loop_beams = {0},
+                                        .centre_node_a = r.nodes.front(),
+                                        .centre_node_b = r.nodes.back()});
+      const auto found = detect_contacts(model, model.reference(), detection, {});
+      INFO("outside " << outside << ", enclosed " << enclosed);
+      REQUIRE(found.size() == 1);
+      const DetectedContact& d = found.front();
+      const double nz = (d.beam_a == 1 ? 1 : -1) * d.normal.z();  // from the yarn to the ring
+      ContactTerm contact(model, {.detection = detection});
+      contact.regenerate(model.reference());
+      const auto states = contact.states(model.reference());
+      REQUIRE(states.size() == 1);
+      if (!outside) {
+        CHECK(nz == Approx(1).margin(1e-9));
+        CHECK_FALSE(d.flipped);
+        CHECK(states.front().gap == Approx(-1e-5).margin(1e-8));
+      } else if (!enclosed) {
+        CHECK(nz == Approx(-1).margin(1e-9));
+        CHECK_FALSE(d.flipped);
+        CHECK(states.front().gap == Approx(0.2e-3 - (a + b)).margin(1e-8));
+      } else {
+        CHECK(nz == Approx(1).margin(1e-9));
+        CHECK(d.flipped);
+        CHECK(states.front().gap == Approx(-(0.2e-3 + a + b)).margin(1e-8));
+      }
+    }
+}
+
 TEST_CASE("an imposed side orients the normal of an interpenetrating pair", "[full][contact_detection]") {
   // Rod B crosses rod A with its axis 0.3 R below A's axis: detection alone would push B down; the
   // imposed side (B above A, +z) flips the normal so that B is repelled upwards, a deep penetration.
@@ -227,6 +282,43 @@ TEST_CASE("penalty adaptation aims at half the allowed penetration, its growth c
   }
   CHECK_THROWS_WITH(ContactTerm(model, {.max_penalty_growth = 0.5, .detection = {}}),
                     Catch::Contains("max_penalty_growth"));
+}
+
+TEST_CASE("penalties adapted at convergence only, raised and lowered by at most the growth cap",
+          "[full][contact_term]") {
+  // The crossing of the test above (penetration p = 0.2 R, allowed 0.05 R, g0 = 0.25 · 0.05 R),
+  // with adapt_at_convergence and a growth cap of 2. A regeneration leaves the penalty alone. At each
+  // converged step (commit_step) the force k (p − g0/2) asks for 10.33 k at half the allowed
+  // penetration, so the penalty doubles. Then B is moved down to p = 0.005 R, under a quarter of the
+  // allowed penetration, where the force k p² / (2 g0) asks for 0.053 k: each commit halves the
+  // penalty, down to k0 and no lower.
+  const double R = 1e-3;
+  const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, -1.8 * R}, {0, 0.02, -1.8 * R});
+  const double k0 = 1e-3 * 200e9 * R;
+  ContactTerm contact(model, {.adapt_at_convergence = true, .max_penalty_growth = 2, .detection = {}});
+  Eigen::VectorXd x = model.reference();
+  contact.newton_begin(x);
+  contact.newton_iteration(x);
+  contact.newton_iteration(x);
+  CHECK(contact.penalty(0, 1) == Approx(k0).epsilon(1e-12));
+  double expected = k0;
+  for (int commit = 0; commit < 4; ++commit) {
+    contact.commit_step(x);
+    expected *= 2;
+    contact.newton_begin(x);
+    contact.newton_iteration(x);
+    CHECK(contact.penalty(0, 1) == Approx(expected).epsilon(1e-12));
+  }
+  for (const int node : model.beams()[1].nodes)
+    x[BeamModel::dof(node, 2)] -= 0.195 * R;
+  for (int commit = 0; commit < 5; ++commit) {
+    contact.newton_begin(x);
+    contact.newton_iteration(x);
+    contact.commit_step(x);
+    expected = std::max(k0, 0.5 * expected);
+    CHECK(contact.penalty(0, 1) == Approx(expected).epsilon(1e-12));
+  }
+  CHECK(expected == k0);
 }
 
 TEST_CASE("at a beam end joined to another beam the side is kept", "[full][contact_detection]") {

@@ -209,3 +209,27 @@ TEST_CASE("a term renewed at a converged iterate is tested again, and Newton goe
   // Linear: one correction to x = 1, one to x = 3, each confirmed by the residual test.
   CHECK(r.iterations == 2);
 }
+
+TEST_CASE("a fixed force scale replaces the first residual in the convergence test", "[full][newton]") {
+  // The cantilever's tip moved 5 cm up by a prescribed DOF: its first residual is the clamp-to-tip
+  // stiffness times 5 cm, not a force of the problem. With force_scale the test uses that force
+  // instead, and the converged residual is within residual_tolerance of it.
+  Cantilever c(8);
+  BeamTerm beams(c.model);
+  for (const double scale : {0.0, 2.5}) {
+    StaticProblem problem(c.model.dof_count(), 0.8);
+    problem.add_term(beams);
+    c.clamp(problem);
+    problem.prescribe(BeamModel::dof(c.tip, 2), 0, 0.05);
+    NewtonSolver newton(problem, {.max_iterations = 40, .residual_tolerance = 1e-6, .force_scale = scale});
+    Eigen::VectorXd x = c.model.reference();
+    const NewtonResult res = newton.solve(x, 1);
+    INFO("force scale " << scale);
+    REQUIRE(res.status == NewtonStatus::converged);
+    if (scale > 0)
+      CHECK(res.reference_force == scale);
+    else
+      CHECK(res.reference_force >= res.residual_history.front());
+    CHECK(res.residual_history.back() <= 1e-6 * res.reference_force + 1e-6);
+  }
+}
