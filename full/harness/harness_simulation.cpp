@@ -68,6 +68,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
                      .slip_length_fraction = settings.friction_slip_fraction,
                      .secant_slip_after = settings.friction_secant_after,
                      .initial_penalty = settings.initial_penalty,
+                     .settle_fraction = settings.contact_settle_fraction,
                      .max_regenerations = settings.max_regenerations,
                      .adapt_at_convergence = true,
                      .max_penalty_growth = settings.max_penalty_growth,

@@ -80,6 +80,13 @@ struct HarnessRunSettings {
   /// (the residual stuck at 0.40 N) where with the limit it goes on (docs/harness-model.md, eighth
   /// session).
   int max_regenerations = 8;
+  /// Contact elements are regenerated at a Newton iteration only while the last correction moved
+  /// some node by more than this fraction of the smallest radius (ContactSettings::settle_fraction;
+  /// 2.5e-5 m for the 0.25 mm wires). At 1e-2, the contact term's default, the T = 1.5 N, H = 50 mm
+  /// heddle check circled with period 3 between renewed sets at step 14 of 20; at 0.1 it completes,
+  /// and the other checks give the same forces to 1e-5 N in fewer iterations (docs/verification.md,
+  /// eleventh session).
+  double contact_settle_fraction = 0.1;
   /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp). Over the whole
   /// allowed penetration (1) rather than a quarter of it: a light contact between two yarns of one
   /// column (a few 10 mN, where Newton's corrections are 20 to 30 μm) sat in a 6 μm onset and Newton
