@@ -280,6 +280,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
 
   std::vector<DetectedContact> out;
   for (Zone z : proximity_zones(segs, pairs)) {
+    const Enclosure* enclosure = enclosure_of(settings, z.beam_a, z.beam_b);  // either order
     // The sampled beam. Where one beam's interval is more than twice as long as the other's (a
     // yarn round a cylinder, past a long rod element) it is that one: a point of the short axis
     // is about equally far from all of the long one. Otherwise (two yarns, a yarn along a ring) it is
@@ -446,12 +447,13 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
             !near_free_end(B, z.beam_b, s.pb, settings.joined_ends)) {
           Eigen::Vector3d side = Eigen::Vector3d::Zero();  // along which B lies from A; zero: unknown
           const auto key = std::minmax(z.beam_a, z.beam_b);
-          if (const Enclosure* e = enclosure_of(settings, z.beam_a, z.beam_b)) {
+          if (enclosure) {
             // Outward from the loop's centre through the loop part's point: B lies that way from A
             // when B is the loop part, the other way when A is.
-            const Eigen::Vector3d centre =
-                0.5 * (x.segment<3>(9 * e->centre_node_a) + x.segment<3>(9 * e->centre_node_b));
-            side = e->inner_beam == z.beam_a ? Eigen::Vector3d(b.r - centre) : Eigen::Vector3d(centre - a.r);
+            const Eigen::Vector3d centre = 0.5 * (x.segment<3>(9 * enclosure->centre_node_a) +
+                                                  x.segment<3>(9 * enclosure->centre_node_b));
+            side = enclosure->inner_beam == z.beam_a ? Eigen::Vector3d(b.r - centre)
+                                                     : Eigen::Vector3d(centre - a.r);
           } else if (auto it = sides.find({key.first, key.second}); it != sides.end())
             side = (z.beam_a == key.first) ? it->second : Eigen::Vector3d(-it->second);
           else if (settings.side_of)

@@ -158,8 +158,7 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
   elements_ = std::move(fresh);
   x_regenerated_ = x;
 
-  if (!settings_.adapt_at_convergence && (!settings_.adapt_at_solve_start_only || regenerations_ == 0))
-    adapt_penalties(x, false);
+  if (settings_.penalty_adaptation == PenaltyAdaptation::at_every_regeneration) adapt_penalties(x, false);
 
   std::uint64_t h = 1469598103934665603ull;
   for (const Element& e : elements_)
@@ -247,7 +246,7 @@ void ContactTerm::assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r,
 }
 
 void ContactTerm::commit_step(const Eigen::VectorXd& x) {
-  if (settings_.adapt_at_convergence) adapt_penalties(x, true);
+  if (settings_.penalty_adaptation == PenaltyAdaptation::at_convergence) adapt_penalties(x, true);
   committed_.penalties = penalties_;
   committed_.history.clear();
   // The side of every contact point closer than the smallest radius, by its material place on the

@@ -5,8 +5,9 @@
 /// At the Newton iterations of a solve the contact elements are regenerated from the current configuration
 /// (contact_detection.hpp), their elastic-slip history is transferred from the nearest element of the
 /// last converged step, and the penalty of each beam pair is raised when the pair's largest
-/// penetration exceeds `penetration_fraction` of the smaller radius. The history is committed when a
-/// load step converges.
+/// penetration exceeds `penetration_fraction` of the smaller radius (or, with
+/// PenaltyAdaptation::at_convergence, raised or lowered only when a step converges). The history is
+/// committed when a load step converges.
 ///
 /// Example:
 ///   ContactTerm contact(model, {.friction = 0.1});
@@ -22,6 +23,8 @@
 #include "full/solver/term.hpp"
 
 namespace heddle::full {
+
+enum class PenaltyAdaptation { at_every_regeneration, at_convergence };
 
 struct ContactSettings {
   double friction = 0;                 ///< Coulomb coefficient μ
@@ -52,18 +55,15 @@ struct ContactSettings {
   /// converges on it instead of cycling between two sets that each call for the other. The next
   /// step starts from a fresh set.
   int max_regenerations = 0;
-  /// Adapt penalties only at the first regeneration of a Newton solve (from the last converged
-  /// state), not at every one: a penalty that changes between iterations changes the residual.
-  bool adapt_at_solve_start_only = false;
-  /// Adapt penalties only when a step converges (commit_step), from the equilibrium it converged to
-  /// with its own contact set, never at a regeneration; and lower a penalty too, towards the
-  /// initial one, where the pair's deepest point has less than a quarter of the allowed
+  /// When penalties adapt: at every regeneration, or only when a step converges (commit_step),
+  /// from the equilibrium it converged to with its own contact set, and then lowered too, towards
+  /// the initial one, where the pair's deepest point has less than a quarter of the allowed
   /// penetration. A regeneration's penetrations include points that the converged set did not
   /// have (a closest point that moved on to another element): answered by a higher penalty at
   /// every solve start, one pair of interlock-28's column 4 had its penalty doubled 14 times, to
   /// 2e7 N/m against 5e3 to 3e5 N/m for the others, and Newton then bounced that contact open and
   /// shut with 300 N residuals (docs/harness-model.md, eleventh session).
-  bool adapt_at_convergence = false;
+  PenaltyAdaptation penalty_adaptation = PenaltyAdaptation::at_every_regeneration;
   /// At most this factor of penalty growth per adaptation: a pair found deep at a solve's start
   /// would otherwise have its force multiplied at once (measured: 13 times, 290 N of residual).
   double max_penalty_growth = 100;

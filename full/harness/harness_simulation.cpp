@@ -70,7 +70,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
                      .initial_penalty = settings.initial_penalty,
                      .settle_fraction = settings.contact_settle_fraction,
                      .max_regenerations = settings.max_regenerations,
-                     .adapt_at_convergence = true,
+                     .penalty_adaptation = PenaltyAdaptation::at_convergence,
                      .max_penalty_growth = settings.max_penalty_growth,
                      .detection = {}};
   std::vector<int> owner = heddle_of_beam_;

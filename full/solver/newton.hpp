@@ -7,11 +7,12 @@
 /// with SuiteSparse and updates x. Convergence needs both
 ///
 ///     ‖R_free‖₂ <= residual_tolerance · F_ref + residual_floor + F_roundoff
-///     (F_ref: the larger of the reactions and the first residual, or NewtonSettings::force_scale; F_roundoff
-///     = 10 ε ‖(K_ii |x_i|)_i‖₂ over free DOFs, the residual that representing x in double precision alone
-///     produces, large when EA ≫ the loads and the mesh is fine). Once ‖R‖ is at F_roundoff the correction is
-///     noise and the increment test is waived. ‖Δx‖∞ <= increment_tolerance     (positions divided by the
-///     problem's length scale)
+///     ‖Δx‖∞ <= increment_tolerance     (positions divided by the problem's length scale)
+///
+/// F_ref is the larger of the reactions and the first residual, or NewtonSettings::force_scale.
+/// F_roundoff = 10 ε ‖(K_ii |x_i|)_i‖₂ over free DOFs is the residual that representing x in
+/// double precision alone produces, large when EA ≫ the loads and the mesh is fine; once ‖R‖ is
+/// at F_roundoff the correction is noise and the increment test is waived.
 ///
 /// Non-convergence is a returned status (never an exception, never NaN in x): the caller cuts back.
 ///

@@ -287,15 +287,17 @@ TEST_CASE("penalty adaptation aims at half the allowed penetration, its growth c
 TEST_CASE("penalties adapted at convergence only, raised and lowered by at most the growth cap",
           "[full][contact_term]") {
   // The crossing of the test above (penetration p = 0.2 R, allowed 0.05 R, g0 = 0.25 · 0.05 R),
-  // with adapt_at_convergence and a growth cap of 2. A regeneration leaves the penalty alone. At each
-  // converged step (commit_step) the force k (p − g0/2) asks for 10.33 k at half the allowed
+  // with PenaltyAdaptation::at_convergence and a growth cap of 2. A regeneration leaves the penalty alone. At
+  // each converged step (commit_step) the force k (p − g0/2) asks for 10.33 k at half the allowed
   // penetration, so the penalty doubles. Then B is moved down to p = 0.005 R, under a quarter of the
   // allowed penetration, where the force k p² / (2 g0) asks for 0.053 k: each commit halves the
   // penalty, down to k0 and no lower.
   const double R = 1e-3;
   const BeamModel model = two_rods(R, {-0.02, 0, 0}, {0.02, 0, 0}, {0, -0.02, -1.8 * R}, {0, 0.02, -1.8 * R});
   const double k0 = 1e-3 * 200e9 * R;
-  ContactTerm contact(model, {.adapt_at_convergence = true, .max_penalty_growth = 2, .detection = {}});
+  ContactTerm contact(
+      model,
+      {.penalty_adaptation = PenaltyAdaptation::at_convergence, .max_penalty_growth = 2, .detection = {}});
   Eigen::VectorXd x = model.reference();
   contact.newton_begin(x);
   contact.newton_iteration(x);
