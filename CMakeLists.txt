@@ -26,7 +26,7 @@ find_package(NLopt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK)
+find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK KLU)
 find_package(Threads REQUIRED)
 
 # Warnings and sanitizers as interface targets, linked by every target of the project.

@@ -22,13 +22,17 @@ int main(int argc, char** argv) {
   CLI::App app{"heddle-bench-shedding: time the full shedding simulation of a case"};
   std::string case_file = "cases/interlock-28/case.toml";
   int last_pick = -1;
-  bool progress = false, umfpack = false, no_split = false;
+  bool progress = false, no_split = false;
+  std::string unsymmetric = "automatic";
   app.add_option("case", case_file, "case file")->capture_default_str();
   app.add_option("--last-pick", last_pick, "stop after this pick (default: the whole card)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--progress", progress, "a line per step on stderr");
-  app.add_flag("--umfpack", umfpack,
-               "unsymmetric tangents by UMFPACK LU instead of GMRES on the symmetric part's LDLt");
+  app.add_option("--unsymmetric", unsymmetric,
+                 "unsymmetric tangents: automatic (GMRES on the symmetric part's LDLt, KLU once GMRES is "
+                 "slow), gmres, klu or umfpack")
+      ->check(CLI::IsMember({"automatic", "gmres", "klu", "umfpack"}))
+      ->capture_default_str();
   app.add_flag("--no-split", no_split,
                "one model for a case of several warp columns (default: one per column, side by side, as "
                "heddle simulate runs it)");
@@ -40,7 +44,11 @@ int main(int argc, char** argv) {
     check_card_heddles(c.card, c.heddle_count());
     full::HarnessRunSettings settings;
     settings.last_pick = last_pick;
-    if (umfpack) settings.newton.unsymmetric_solver = full::SparseLinearSolver::Unsymmetric::umfpack;
+    using Unsymmetric = full::SparseLinearSolver::Unsymmetric;
+    settings.newton.unsymmetric_solver = unsymmetric == "gmres"     ? Unsymmetric::gmres_on_symmetric_part
+                                         : unsymmetric == "klu"     ? Unsymmetric::klu
+                                         : unsymmetric == "umfpack" ? Unsymmetric::umfpack
+                                                                    : Unsymmetric::automatic;
     const bool split = !no_split && warp_columns(c).size() > 1;
     const HarnessLayout layout = split ? HarnessLayout{} : build_layout(c);
     std::unique_ptr<full::HarnessSimulation> whole;

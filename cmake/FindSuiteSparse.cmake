@@ -1,16 +1,18 @@
-# FindSuiteSparse: CHOLMOD and UMFPACK from Debian's libsuitesparse-dev, which ships no CMake config.
+# FindSuiteSparse: CHOLMOD, UMFPACK and KLU from Debian's libsuitesparse-dev, which ships no CMake config.
 #
-# Components: CHOLMOD, UMFPACK. Defines the imported targets SuiteSparse::CHOLMOD and
-# SuiteSparse::UMFPACK (each carrying its own dependencies: AMD, COLAMD, CAMD, CCOLAMD,
-# SuiteSparse_config) and SuiteSparse_FOUND.
+# Components: CHOLMOD, UMFPACK, KLU. Defines the imported targets SuiteSparse::CHOLMOD,
+# SuiteSparse::UMFPACK and SuiteSparse::KLU (each carrying its own dependencies: AMD, COLAMD, CAMD,
+# CCOLAMD, BTF, SuiteSparse_config) and SuiteSparse_FOUND.
 
 find_path(SuiteSparse_INCLUDE_DIR NAMES cholmod.h PATH_SUFFIXES suitesparse)
 find_library(SuiteSparse_config_LIBRARY NAMES suitesparseconfig)
 
 set(_ss_deps_CHOLMOD amd colamd camd ccolamd)
 set(_ss_deps_UMFPACK amd)
+set(_ss_deps_KLU amd colamd btf)
 set(_ss_header_CHOLMOD cholmod.h)
 set(_ss_header_UMFPACK umfpack.h)
+set(_ss_header_KLU klu.h)
 
 set(_ss_required SuiteSparse_INCLUDE_DIR SuiteSparse_config_LIBRARY)
 foreach(_comp IN LISTS SuiteSparse_FIND_COMPONENTS)

@@ -33,4 +33,4 @@ add_library(heddle::full ALIAS heddle_full)
 target_include_directories(heddle_full PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heddle_full
   PUBLIC heddle::core Eigen3::Eigen Threads::Threads
-  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK heddle_options)
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK SuiteSparse::KLU heddle_options)

@@ -1,5 +1,7 @@
 #include "full/solver/linear_solver.hpp"
 
+#include <klu.h>
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <chrono>
@@ -42,9 +44,135 @@ std::vector<int> mirror_index(const Matrix& A) {
     if (k < 0) return {};
   return mirror;
 }
+/// A copy of A without the stored entries that are zero together with their mirror (the diagonal is
+/// always kept), so that the factorization does not fill in on couplings that carry nothing: the
+/// tangent's pattern holds the blocks of every contact element, and an open contact's are zero. The
+/// kept pattern changes only when a contact opens or closes; its symbolic analysis is reused
+/// meanwhile.
+class ZeroPruner {
+ public:
+  /// Updates B from A; returns a fingerprint of B's pattern (A's when nothing is pruned). Equal
+  /// patterns get equal fingerprints whatever A's was: a contact set renewed with the same pairs
+  /// in touch keeps its symbolic analysis.
+  std::uint64_t update(const Matrix& A, std::uint64_t fingerprint) {
+    if (fingerprint != source_pattern_ || !source_known_) {
+      mirror_ = mirror_index(A);
+      source_pattern_ = fingerprint, source_known_ = true;
+    }
+    if (mirror_.empty()) {  // not structurally symmetric: as it is
+      B_ = A;
+      return fingerprint;
+    }
+    const double* a = A.valuePtr();
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    kept_.clear(), outer_.assign(A.outerSize() + 1, 0), inner_.clear();
+    for (int j = 0; j < A.outerSize(); ++j) {
+      for (int k = outer[j]; k < outer[j + 1]; ++k)
+        if (inner[k] == j || a[k] != 0 || a[mirror_[k]] != 0) kept_.push_back(k), inner_.push_back(inner[k]);
+      outer_[j + 1] = static_cast<int>(inner_.size());
+    }
+    const bool same = B_.rows() == A.rows() && B_.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
+                      std::equal(outer_.begin(), outer_.end(), B_.outerIndexPtr()) &&
+                      std::equal(inner_.begin(), inner_.end(), B_.innerIndexPtr());
+    if (!same) {
+      B_.resize(A.rows(), A.cols());
+      B_.resizeNonZeros(static_cast<Eigen::Index>(inner_.size()));
+      std::copy(outer_.begin(), outer_.end(), B_.outerIndexPtr());
+      std::copy(inner_.begin(), inner_.end(), B_.innerIndexPtr());
+      std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a over the column counts and row indices
+      for (int v : outer_)
+        h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
+      for (int v : inner_)
+        h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
+      pruned_pattern_ = h;
+    }
+    double* b = B_.valuePtr();
+    for (std::size_t m = 0; m < kept_.size(); ++m)
+      b[m] = a[kept_[m]];
+    return pruned_pattern_;
+  }
+  const Matrix& matrix() const { return B_; }
+
+ private:
+  std::vector<int> mirror_;  // of A's pattern
+  std::uint64_t source_pattern_ = 0, pruned_pattern_ = 0;
+  bool source_known_ = false;
+  std::vector<int> kept_;           // indices into A's values, in CSC order
+  std::vector<int> outer_, inner_;  // the kept pattern, before it is compared with B's
+  Matrix B_;
+};
+
+/// KLU sparse LU (Davis & Palamadai Natarajan, ACM TOMS 37(3), 2010) of an unsymmetric matrix. The
+/// first factorization after restart() pivots; later ones of the same pattern (klu_refactor) keep its
+/// row order, at about half the cost, while the reciprocal pivot growth stays within a factor
+/// kRefactorGrowth of the pivoting one's; past that it pivots again.
+class KluLU {
+ public:
+  KluLU() { klu_defaults(&common_); }
+  ~KluLU() { release(); }
+  KluLU(const KluLU&) = delete;
+  KluLU& operator=(const KluLU&) = delete;
+
+  /// The next factorization pivots (a Newton solve starts: what it computes then does not depend on
+  /// earlier solves).
+  void restart() { pivots_valid_ = false; }
+  bool factorize(const Matrix& A, std::uint64_t pattern, SparseLinearSolver& stats) {
+    auto* Ap = const_cast<int*>(A.outerIndexPtr());  // KLU takes non-const pointers; it does not write
+    auto* Ai = const_cast<int*>(A.innerIndexPtr());
+    auto* Ax = const_cast<double*>(A.valuePtr());
+    if (!symbolic_ || pattern != pattern_) {
+      release();
+      const auto t0 = Clock::now();
+      symbolic_ = klu_analyze(static_cast<int>(A.rows()), Ap, Ai, &common_);
+      stats.analyze_seconds += seconds_since(t0);
+      ++stats.analyses;
+      if (!symbolic_) return false;
+      pattern_ = pattern;
+    }
+    const auto t0 = Clock::now();
+    ++stats.factorizations;
+    if (numeric_ && pivots_valid_ && klu_refactor(Ap, Ai, Ax, symbolic_, numeric_, &common_) &&
+        klu_rgrowth(Ap, Ai, Ax, symbolic_, numeric_, &common_) &&
+        common_.rgrowth >= growth_ / kRefactorGrowth) {
+      stats.factorize_seconds += seconds_since(t0);
+      return true;
+    }
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    numeric_ = klu_factor(Ap, Ai, Ax, symbolic_, &common_);
+    pivots_valid_ = numeric_ && klu_rgrowth(Ap, Ai, Ax, symbolic_, numeric_, &common_);
+    growth_ = common_.rgrowth;
+    stats.factorize_seconds += seconds_since(t0);
+    return numeric_ != nullptr && common_.status == KLU_OK;
+  }
+  /// Overwrites b with A⁻¹ b.
+  bool solve(Eigen::VectorXd& b) {
+    return klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, b.data(), &common_) != 0;
+  }
+
+ private:
+  static constexpr double kRefactorGrowth = 100;
+  void release() {
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+    pivots_valid_ = false;
+  }
+  klu_common common_;
+  klu_symbolic* symbolic_ = nullptr;
+  klu_numeric* numeric_ = nullptr;
+  std::uint64_t pattern_ = 0;
+  bool pivots_valid_ = false;
+  double growth_ = 0;  // reciprocal pivot growth of the last pivoting factorization
+};
+
 constexpr int kMaxKrylov = 40;              // GMRES iterations (no restart) before the LU fallback
 constexpr double kKrylovTolerance = 1e-10;  // on ‖b − A y‖ / ‖b‖, per GMRES cycle
 constexpr int kMaxRefinements = 3;          // refinement steps on the true residual
+/// Unsymmetric::automatic: after a GMRES solve of more Krylov iterations than this, the rest of the
+/// Newton solve factorizes with KLU. At interlock-28's 8,280 DOFs one Krylov iteration (an LDLᵀ
+/// solve, a product with A, the orthogonalization) costs about 0.45 ms and a KLU factorization about
+/// 5 ms more than the LDLᵀ of the symmetric part (docs/benchmarks.md).
+constexpr int kKrylovSwitch = 12;
 
 /// Symbolic analysis when the pattern is new, then the numeric factorization; timings and counts
 /// go into `stats`.
@@ -67,7 +195,7 @@ bool factor(Solver& solver, const Matrix& M, bool& ready, std::uint64_t& pattern
 }
 }  // namespace
 
-enum class Method { none, llt, ldlt, ldlt_gmres, lu };
+enum class Method { none, llt, ldlt, ldlt_gmres, klu, lu };
 
 struct SparseLinearSolver::Impl {
   Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> llt;
@@ -76,13 +204,16 @@ struct SparseLinearSolver::Impl {
   Eigen::UmfPackLU<Matrix> lu;
   std::uint64_t llt_pattern = 0, ldlt_pattern = 0, sym_pattern = 0, lu_pattern = 0;
   bool llt_ready = false, ldlt_ready = false, sym_ready = false, lu_ready = false;
-  bool indefinite_seen = false;  // once LLᵀ failed for this pattern, go straight to LDLᵀ
+  bool indefinite_seen = false;   // once LLᵀ failed for this pattern, go straight to LDLᵀ
+  bool slow_krylov_seen = false;  // a GMRES solve took more than kKrylovSwitch iterations
   Method active = Method::none;
   const Matrix* unsymmetric = nullptr;  // A of the last unsymmetric factorization
   std::uint64_t unsymmetric_pattern = 0;
   Matrix sym;  // (A + Aᵀ)/2 on A's pattern
   std::vector<int> mirror;
   std::uint64_t mirror_pattern = 0;
+  ZeroPruner pruner;
+  KluLU klu;
 };
 
 SparseLinearSolver::SparseLinearSolver() : impl_(std::make_unique<Impl>()) {
@@ -92,8 +223,12 @@ SparseLinearSolver::SparseLinearSolver() : impl_(std::make_unique<Impl>()) {
 }
 SparseLinearSolver::~SparseLinearSolver() = default;
 
-bool SparseLinearSolver::factorize(const Matrix& A, std::uint64_t fingerprint, bool symmetric) {
+bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_fingerprint, bool symmetric) {
   Impl& s = *impl_;
+  const auto t_prune = Clock::now();
+  const std::uint64_t fingerprint = s.pruner.update(full, full_fingerprint);
+  const Matrix& A = s.pruner.matrix();
+  factorize_seconds += seconds_since(t_prune);
   s.active = Method::none;
   auto run = [&](auto& solver, const Matrix& M, bool& ready, std::uint64_t& pattern) {
     return factor(solver, M, ready, pattern, fingerprint, *this);
@@ -106,7 +241,11 @@ bool SparseLinearSolver::factorize(const Matrix& A, std::uint64_t fingerprint, b
       s.mirror_pattern = fingerprint;
       if (!s.mirror.empty()) s.sym = A;  // takes the pattern
     }
-    if (unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part && !s.mirror.empty()) {
+    const bool use_klu = unsymmetric_method_ == Unsymmetric::klu ||
+                         (unsymmetric_method_ == Unsymmetric::automatic && s.slow_krylov_seen);
+    const bool use_gmres = unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part ||
+                           (unsymmetric_method_ == Unsymmetric::automatic && !s.slow_krylov_seen);
+    if (use_gmres && !s.mirror.empty()) {
       const double* a = A.valuePtr();
       double* v = s.sym.valuePtr();
       for (std::size_t k = 0; k < s.mirror.size(); ++k)
@@ -115,6 +254,10 @@ bool SparseLinearSolver::factorize(const Matrix& A, std::uint64_t fingerprint, b
         s.active = Method::ldlt_gmres;
         return true;
       }
+    }
+    if (use_klu && s.klu.factorize(A, fingerprint, *this)) {
+      s.active = Method::klu;
+      return true;
     }
     if (run(s.lu, A, s.lu_ready, s.lu_pattern)) s.active = Method::lu;
     return s.active != Method::none;
@@ -164,6 +307,7 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       y = Eigen::VectorXd::Zero(b.size());
       GmresResult g = gmres_right(apply_A, apply_Minv, b, y, gs);
       krylov_iterations += g.iterations;
+      int solve_krylov = g.iterations;
       bool converged = g.converged;
       Eigen::VectorXd residual = b - A * y;
       double norm = residual.norm();
@@ -171,11 +315,13 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
         Eigen::VectorXd correction;  // A δ = b − A y, to the same relative tolerance
         g = gmres_right(apply_A, apply_Minv, residual, correction, gs);
         krylov_iterations += g.iterations;
+        solve_krylov += g.iterations;
         const Eigen::VectorXd better = y + correction;
         Eigen::VectorXd r2 = b - A * better;
         if (!(r2.norm() < 0.5 * norm)) break;  // stagnated at round-off
         y = better, residual = std::move(r2), norm = residual.norm();
       }
+      if (solve_krylov > kKrylovSwitch) s.slow_krylov_seen = true;
       if (converged && y.allFinite()) break;
       ++lu_fallbacks;
       solve_seconds += seconds_since(t0);
@@ -185,6 +331,26 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       }
       s.active = Method::lu;
       return solve(b);
+    }
+    case Method::klu: {
+      // A pivoting LU is backward stable; refinement on the true residual, while each step at least
+      // halves it, recovers what the pivot growth of a kept row order loses.
+      const Matrix& A = *s.unsymmetric;
+      y = b;
+      bool ok = s.klu.solve(y);
+      Eigen::VectorXd residual = b - A * y;
+      double norm = residual.norm();
+      for (int k = 0; ok && k < kMaxRefinements && norm > kKrylovTolerance * b.norm(); ++k) {
+        Eigen::VectorXd correction = residual;
+        ok = s.klu.solve(correction);
+        const Eigen::VectorXd better = y + correction;
+        Eigen::VectorXd r2 = b - A * better;
+        if (!(r2.norm() < 0.5 * norm)) break;
+        y = better, residual = std::move(r2), norm = residual.norm();
+      }
+      if (!ok || !y.allFinite())
+        y = Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+      break;
     }
     case Method::lu:
       y = s.lu.solve(b);
@@ -199,6 +365,8 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
 
 void SparseLinearSolver::forget_failures() {
   impl_->indefinite_seen = false;
+  impl_->slow_krylov_seen = false;
+  impl_->klu.restart();
 }
 
 const char* SparseLinearSolver::method() const {
@@ -209,6 +377,8 @@ const char* SparseLinearSolver::method() const {
       return "CHOLMOD simplicial LDLt";
     case Method::ldlt_gmres:
       return "GMRES preconditioned by CHOLMOD LDLt of the symmetric part";
+    case Method::klu:
+      return "KLU LU";
     case Method::lu:
       return "UMFPACK LU";
     default:

@@ -10,11 +10,17 @@
 /// the yarn's soft modes, so S alone is not a good Newton tangent (plain iterative refinement with
 /// S⁻¹ diverges there). We factorize S with CHOLMOD LDLᵀ and solve K y = b with GMRES preconditioned
 /// by S⁻¹ (on the right, so that it stops on the true residual; gmres.hpp), which converges in a
-/// handful of iterations (a low-rank perturbation of the identity); UMFPACK LU
-/// of K is the fallback when GMRES does not converge. Whole tiny-heddle runs take 0.27 of the time
-/// they take with UMFPACK, with the same iterations (docs/benchmarks.md).
+/// handful of iterations (a low-rank perturbation of the identity) while few contacts slide: whole
+/// tiny-heddle runs take 0.27 of the time they take with UMFPACK, with the same iterations. Where
+/// many slide (a warp column of interlock-28) GMRES takes 17 to 25 iterations per solve, and a KLU LU
+/// of K is cheaper: Unsymmetric::automatic, the default, starts every Newton solve (forget_failures)
+/// with GMRES and switches to KLU for the rest of that solve after a GMRES solve of more than 12
+/// iterations. UMFPACK LU of K is the fallback when neither works (docs/benchmarks.md).
 ///
-/// The symbolic analyses are kept while the sparsity fingerprint is unchanged.
+/// Before factorizing, entries stored as zero together with their mirror are dropped (the pattern
+/// holds the blocks of every contact element, and an open contact's are zero): on interlock-28's
+/// column 4 that halves the stored entries and divides the LDLᵀ's flops by four. The symbolic
+/// analyses are kept while the pattern of what is left is unchanged.
 ///
 /// Example:
 ///   SparseLinearSolver ls;
@@ -28,8 +34,8 @@ namespace heddle::full {
 
 class SparseLinearSolver {
  public:
-  /// How unsymmetric matrices are solved (the default, or UMFPACK LU alone for comparison).
-  enum class Unsymmetric { gmres_on_symmetric_part, umfpack };
+  /// How unsymmetric matrices are solved: automatic (above), or one method alone for comparison.
+  enum class Unsymmetric { automatic, gmres_on_symmetric_part, klu, umfpack };
 
   SparseLinearSolver();
   ~SparseLinearSolver();
@@ -52,7 +58,7 @@ class SparseLinearSolver {
   const char* method() const;
 
   double analyze_seconds = 0;
-  double factorize_seconds = 0;
+  double factorize_seconds = 0;  ///< numeric factorizations, with the copies that drop zero couplings
   double solve_seconds = 0;
   int analyses = 0;
   int factorizations = 0;
@@ -62,7 +68,7 @@ class SparseLinearSolver {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  Unsymmetric unsymmetric_method_ = Unsymmetric::gmres_on_symmetric_part;
+  Unsymmetric unsymmetric_method_ = Unsymmetric::automatic;
 };
 
 }  // namespace heddle::full

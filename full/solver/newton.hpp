@@ -60,9 +60,9 @@ struct NewtonSettings {
   /// down. The converged state does not depend on it; it keeps a soft structure that loses a
   /// contact for one iterate from jumping through its support.
   double max_correction = 0;
-  /// Unsymmetric tangents (friction): GMRES on the symmetric part's LDLᵀ, or UMFPACK LU.
-  SparseLinearSolver::Unsymmetric unsymmetric_solver =
-      SparseLinearSolver::Unsymmetric::gmres_on_symmetric_part;
+  /// Unsymmetric tangents (friction): GMRES on the symmetric part's LDLᵀ, switching to KLU LU for
+  /// the rest of a solve once GMRES is slow (linear_solver.hpp); or one method throughout.
+  SparseLinearSolver::Unsymmetric unsymmetric_solver = SparseLinearSolver::Unsymmetric::automatic;
   int line_search_steps = 6;  ///< halvings tried when a correction gives a non-finite residual
   /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving

@@ -62,6 +62,7 @@ TEST_CASE("linear solver: symmetric definite, indefinite and unsymmetric tangent
     for (double skew : {1e-6, 1e-2, 0.3}) {
       const Matrix A = chain(n, skew, true);
       SparseLinearSolver ls;
+      ls.set_unsymmetric_method(SparseLinearSolver::Unsymmetric::gmres_on_symmetric_part);
       REQUIRE(ls.factorize(A, 7, false));
       const Eigen::VectorXd y = ls.solve(b);
       INFO("skew " << skew << ", " << ls.krylov_iterations << " GMRES iterations");
@@ -78,6 +79,21 @@ TEST_CASE("linear solver: symmetric definite, indefinite and unsymmetric tangent
       CHECK(ls.analyses == 1);
     }
   }
+  SECTION("automatic: GMRES until a solve is slow, then KLU until the next Newton solve") {
+    const Matrix A = chain(n, 1.0, false);
+    SparseLinearSolver ls;
+    REQUIRE(ls.factorize(A, 7, false));
+    CHECK(std::string(ls.method()).find("GMRES") != std::string::npos);
+    CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
+    INFO(ls.krylov_iterations << " GMRES iterations");
+    REQUIRE(ls.krylov_iterations > 12);  // the matrix is one that makes GMRES slow
+    REQUIRE(ls.factorize(A, 7, false));
+    CHECK(std::string(ls.method()) == "KLU LU");
+    CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
+    ls.forget_failures();
+    REQUIRE(ls.factorize(A, 7, false));
+    CHECK(std::string(ls.method()).find("GMRES") != std::string::npos);
+  }
   SECTION("unsymmetric pattern: UMFPACK LU") {
     Matrix A = chain(n, 0.1, false);
     A.coeffRef(0, n - 1) = 3.0;  // no mirror entry at (n-1, 0)
@@ -86,5 +102,80 @@ TEST_CASE("linear solver: symmetric definite, indefinite and unsymmetric tangent
     REQUIRE(ls.factorize(A, 3, false));
     CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
     CHECK(std::string(ls.method()) == "UMFPACK LU");
+  }
+}
+
+TEST_CASE("linear solver: unsymmetric tangents by KLU LU, its row order kept while the pivots stay sound") {
+  const int n = 120;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  for (double skew : {1e-6, 1e-2, 0.3}) {
+    const Matrix A = chain(n, skew, true);
+    SparseLinearSolver ls;
+    ls.set_unsymmetric_method(SparseLinearSolver::Unsymmetric::klu);
+    REQUIRE(ls.factorize(A, 7, false));
+    const Eigen::VectorXd y = ls.solve(b);
+    INFO("skew " << skew);
+    CHECK(std::string(ls.method()) == "KLU LU");
+    CHECK(relative_error(A, y, b) < 1e-9);
+    CHECK((b - A * y).norm() <= 1e-10 * b.norm());
+    // Other values on the same pattern: the analysis is kept (and the pivots too, where they stay
+    // sound), the solution is still that of a dense LU.
+    Matrix B = A;
+    for (int k = 0; k < B.nonZeros(); ++k)
+      B.valuePtr()[k] *= 1.0 + 0.3 * std::sin(0.7 * k);
+    REQUIRE(ls.factorize(B, 7, false));
+    CHECK(relative_error(B, ls.solve(b), b) < 1e-9);
+    CHECK(ls.analyses == 1);
+  }
+  SECTION("a matrix whose first pivot has become tiny, on the pattern of one factorized before") {
+    const Matrix A = chain(n, 0.01, false);
+    SparseLinearSolver ls;
+    ls.set_unsymmetric_method(SparseLinearSolver::Unsymmetric::klu);
+    REQUIRE(ls.factorize(A, 7, false));
+    // B's first diagonal entry is now tiny against its column. Whichever way the factorization goes
+    // (the kept row order, refined, or a pivoting one when the pivot growth says so), the solution
+    // is the dense LU's.
+    Matrix B = A;
+    B.coeffRef(0, 0) *= 1e-17;
+    REQUIRE(ls.factorize(B, 7, false));
+    CHECK(relative_error(B, ls.solve(b), b) < 1e-9);
+  }
+}
+
+TEST_CASE("linear solver: couplings stored as zeros are left out of the factorization") {
+  const int n = 120;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  // A chain whose pattern also holds zero entries coupling far nodes (as an open contact's blocks),
+  // one of them with a nonzero mirror (a one-sided coupling, which must be kept).
+  const Matrix chained = chain(n, 0.01, false);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int k = 0; k < chained.outerSize(); ++k)
+    for (Matrix::InnerIterator it(chained, k); it; ++it)
+      t.emplace_back(it.row(), it.col(), it.value());
+  for (int i = 0; i + 40 < n; i += 7)
+    t.emplace_back(i, i + 40, 0.0), t.emplace_back(i + 40, i, 0.0);
+  Matrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  A.coeffRef(50, 10) = 2.5e3;  // its mirror is stored, as a zero
+  A.coeffRef(10, 50) = 0.0;
+  A.makeCompressed();
+  for (auto method :
+       {SparseLinearSolver::Unsymmetric::gmres_on_symmetric_part, SparseLinearSolver::Unsymmetric::klu}) {
+    SparseLinearSolver ls;
+    ls.set_unsymmetric_method(method);
+    REQUIRE(ls.factorize(A, 1, false));
+    INFO(ls.method());
+    CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
+    // The same matrix under another source fingerprint (a contact set renewed with the same pairs in
+    // touch): the pruned pattern is the same, so is the analysis.
+    REQUIRE(ls.factorize(A, 2, false));
+    CHECK(ls.analyses == 1);
+    // A stored zero that takes a value: a new pattern, and it counts in the solution.
+    Matrix B = A;
+    B.coeffRef(0, 40) = -1e3, B.coeffRef(40, 0) = -1e3;
+    REQUIRE(ls.factorize(B, 2, false));
+    CHECK(ls.analyses == 2);
+    CHECK(relative_error(B, ls.solve(b), b) < 1e-9);
   }
 }
