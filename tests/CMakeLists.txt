@@ -41,6 +41,7 @@ heddle_test_executable(heddle_full_tests
   full/test_heddle_case.cpp
   full/test_harness_vtu.cpp
   full/test_split_simulation.cpp
+  full/test_harness_simulation.cpp
 )
 target_link_libraries(heddle_full_tests PRIVATE heddle::full)
 

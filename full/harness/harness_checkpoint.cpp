@@ -91,6 +91,7 @@ ContactMemory get_contact(ByteReader& r) {
 void put_record(ByteWriter& w, const StepRecord& s) {
   w.put(s.step).put(s.pick).put(s.step_in_stage).put(s.stage_steps);
   w.put_vector(s.target).put_vector(s.z_top).put_vector(s.force).put_vector(s.eyelet_error);
+  w.put_vector(s.yarn_margin);
   w.put(s.iterations).put(s.cutbacks).put(s.contacts).put(s.seconds).put(s.relaxed).put(s.retried);
 }
 StepRecord get_record(ByteReader& r) {
@@ -98,6 +99,7 @@ StepRecord get_record(ByteReader& r) {
   s.step = r.get<int>(), s.pick = r.get<int>(), s.step_in_stage = r.get<int>(), s.stage_steps = r.get<int>();
   s.target = r.get_vector<int>(), s.z_top = r.get_vector<double>();
   s.force = r.get_vector<double>(), s.eyelet_error = r.get_vector<double>();
+  s.yarn_margin = r.get_vector<double>();
   s.iterations = r.get<int>(), s.cutbacks = r.get<int>(), s.contacts = r.get<int>();
   s.seconds = r.get<double>(), s.relaxed = r.get<int>(), s.retried = r.get<int>();
   return s;

@@ -1,6 +1,7 @@
 #include "full/harness/harness_simulation.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <sstream>
 
@@ -52,7 +53,9 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
     crown_down_.push_back(down[down.size() / 2]);
     eyelet_offset_.push_back(h.top_start.z() - h.eyelet_start.z());
   }
+  yarn_of_heddle_.assign(layout.heddles.size(), -1);
   for (const LayoutYarn& y : layout.yarns) {
+    yarn_of_heddle_[y.heddle] = y.beam;
     fabric_node_.push_back(beams_[y.beam].nodes.front());
     letoff_node_.push_back(beams_[y.beam].nodes.back());
   }
@@ -115,6 +118,28 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
 }
 
 HarnessSimulation::~HarnessSimulation() = default;
+
+double HarnessSimulation::yarn_eyelet_margin(int k, const Eigen::VectorXd& x) const {
+  const int b = yarn_of_heddle_[k];
+  if (b < 0) return std::numeric_limits<double>::infinity();
+  auto at = [&x](int node, int c) { return x[BeamModel::dof(node, c)]; };
+  const double cx = 0.5 * (at(crown_up_[k], 0) + at(crown_down_[k], 0));
+  const std::vector<int>& nodes = beams_[b].nodes;
+  // The yarn runs along x: the node interval that holds the crowns' x, or the nearest node.
+  double z = at(nodes.front(), 2), nearest = std::abs(at(nodes.front(), 0) - cx);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double d = std::abs(at(nodes[i], 0) - cx);
+    if (d < nearest) nearest = d, z = at(nodes[i], 2);
+    if (i + 1 == nodes.size()) break;
+    const double x0 = at(nodes[i], 0), x1 = at(nodes[i + 1], 0);
+    if ((x0 - cx) * (x1 - cx) <= 0 && x0 != x1) {
+      const double t = (cx - x0) / (x1 - x0);
+      z = (1 - t) * at(nodes[i], 2) + t * at(nodes[i + 1], 2);
+      break;
+    }
+  }
+  return std::min(at(crown_up_[k], 2) - z, z - at(crown_down_[k], 2));
+}
 
 int HarnessSimulation::planned_steps() const {
   const int last =
@@ -280,6 +305,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       const double eyelet =
           0.5 * (x_[BeamModel::dof(crown_up_[k], 2)] + x_[BeamModel::dof(crown_down_[k], 2)]);
       rec.eyelet_error.push_back(eyelet - (x_[top_z_dof[k]] - eyelet_offset_[k]));
+      rec.yarn_margin.push_back(yarn_eyelet_margin(k, x_));
     }
     rec.seconds = seconds_since(t0);
     if (on_step) on_step(rec);

@@ -155,6 +155,10 @@ struct StepRecord {
   std::vector<double> z_top;         ///< prescribed top height [m]
   std::vector<double> force;         ///< vertical reaction at the top [N]
   std::vector<double> eyelet_error;  ///< eyelet height minus where a free heddle would put it [m]
+  /// Per heddle: how far inside the eyelet its yarn's axis is where it crosses the heddle, the
+  /// smaller of its heights below the upper ring's crown and above the lower one's (axis to axis)
+  /// [m]; negative when the yarn has left the eyelet (HarnessSimulation::yarn_eyelet_margin).
+  std::vector<double> yarn_margin;
   int iterations = 0, cutbacks = 0, contacts = 0;
   int relaxed = 0;  ///< solves of this step accepted at the relaxed residual (NewtonSettings)
   int retried = 0;  ///< 0: converged at the first try; k: on the k-th of HarnessRunSettings::retry_strategies
@@ -213,6 +217,10 @@ class HarnessSimulation {
   const ContactTerm& contact() const { return *contact_; }
   /// Total steps the run will take (transition plus shedding).
   int planned_steps() const;
+  /// For heddle k at state x: the height of its yarn's axis, where the yarn crosses the eyelet's
+  /// x (linear between the yarn's nodes), below the upper ring's crown and above the lower ring's,
+  /// whichever is smaller [m]. Negative: the yarn is above or below its eyelet.
+  double yarn_eyelet_margin(int k, const Eigen::VectorXd& x) const;
   /// Heddle whose part beam b is (-1 for a yarn).
   int heddle_of_beam(int b) const { return heddle_of_beam_[b]; }
   /// Asks a run() in progress (on another thread) to stop before its next step; it then returns
@@ -237,6 +245,7 @@ class HarnessSimulation {
   std::vector<int> heddle_of_beam_;
   std::vector<int> top_node_, bottom_node_, crown_up_, crown_down_;
   std::vector<int> fabric_node_, letoff_node_;
+  std::vector<int> yarn_of_heddle_;  // model beam of the yarn through each heddle (-1: none)
   std::unique_ptr<BeamTerm> beam_term_;
   std::unique_ptr<ContactTerm> contact_;
   std::unique_ptr<JunctionTerm> junctions_;

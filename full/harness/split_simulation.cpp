@@ -164,12 +164,13 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
       const StepRecord& r0 = records.front();
       m.step = r0.step, m.pick = r0.pick, m.step_in_stage = r0.step_in_stage, m.stage_steps = r0.stage_steps;
       m.target.assign(nh, 0), m.z_top.assign(nh, 0), m.force.assign(nh, 0), m.eyelet_error.assign(nh, 0);
+      m.yarn_margin.assign(nh, 0);
       for (int k = 0; k < n; ++k) {
         const StepRecord& r = records[k];
         for (std::size_t i = 0; i < parts_[k]->heddles.size(); ++i) {
           const int g = parts_[k]->heddles[i];
           m.target[g] = r.target[i], m.z_top[g] = r.z_top[i], m.force[g] = r.force[i];
-          m.eyelet_error[g] = r.eyelet_error[i];
+          m.eyelet_error[g] = r.eyelet_error[i], m.yarn_margin[g] = r.yarn_margin[i];
         }
         m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
         m.relaxed += r.relaxed, m.retried = std::max(m.retried, r.retried);

@@ -142,6 +142,7 @@ void write_results(const std::filesystem::path& out, const std::string& efforts,
 /// during the change, and whether the eyelet got where the top says.
 struct PickHeddle {
   double open_force = 0, peak_force = -INFINITY, position_error = 0;
+  double yarn_margin = INFINITY;  // smallest over the pick's steps [m]
   int peak_step = 0;
 };
 
@@ -176,11 +177,12 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
     for (int k = 0; k < nh; ++k) {
       PickHeddle& p = picks[s.pick][k];
       if (s.force[k] > p.peak_force) p.peak_force = s.force[k], p.peak_step = s.step;
+      if (k < static_cast<int>(s.yarn_margin.size())) p.yarn_margin = std::min(p.yarn_margin, s.yarn_margin[k]);
       if (s.step_in_stage == s.stage_steps) p.open_force = s.force[k], p.position_error = s.eyelet_error[k];
     }
   }
   json per_pick = json::array();
-  int blocked = 0;
+  int blocked = 0, out_of_eyelet = 0;
   for (int pick = 1; pick <= c.card.picks(); ++pick) {
     if (!finished[pick]) continue;
     json heddles = json::array();
@@ -188,6 +190,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
       const PickHeddle& p = picks[pick][k];
       const bool reached = std::abs(p.position_error) <= blocked_tolerance;
       blocked += !reached;
+      out_of_eyelet += p.yarn_margin < 0;
       heddles.push_back(
           {{"heddle", k + 1},
            {"target", c.card.rows[pick - 1][k]},
@@ -196,7 +199,8 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
            {"isolated_force_N", c.card.rows[pick - 1][k] ? isolated[k].force_up : isolated[k].force_down},
            {"peak_step", p.peak_step},
            {"reached", reached},
-           {"position_error_m", p.position_error}});
+           {"position_error_m", p.position_error},
+           {"yarn_margin_m", std::isfinite(p.yarn_margin) ? json(p.yarn_margin) : json(nullptr)}});
     }
     per_pick.push_back({{"pick", pick}, {"heddles", heddles}});
   }
@@ -209,6 +213,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
           {"failure", rep.failure},
           {"blocked_tolerance_m", blocked_tolerance},
           {"blocked", blocked},
+          {"yarns_out_of_eyelet", out_of_eyelet},
           {"per_pick", per_pick},
           {"run",
            {{"seconds", rep.seconds},

@@ -48,6 +48,10 @@ std::string figures(const RunSummary& s, int picks_done) {
        row("cut-backs", std::to_string(s.cutbacks)) + row("wall time", fmt(s.seconds, 4) + " s") +
        row("blocked (heddle, pick)", std::to_string(s.blocked) + " (eyelet more than " +
                                          fmt(s.blocked_tolerance * 1e3, 3) + " mm from its target)");
+  if (s.yarns_out_of_eyelet >= 0)
+    o += row("yarn out of its eyelet (heddle, pick)",
+             s.yarns_out_of_eyelet == 0 ? std::string("none")
+                                        : "<span class=\"failure\">" + std::to_string(s.yarns_out_of_eyelet) + "</span>");
   for (const auto& [key, value] : s.linear_solver)
     o += row("linear solver: " + html_escape(key), fmt(value, 6));
   return o + "</table>\n";

@@ -40,6 +40,7 @@ RunSummary parse_summary(const json& j, const std::string& src) {
   s.heddles = get<int>(j, "heddles", src);
   s.picks = get<int>(j, "picks", src);
   s.blocked = get<int>(j, "blocked", src);
+  if (j.contains("yarns_out_of_eyelet")) s.yarns_out_of_eyelet = get<int>(j, "yarns_out_of_eyelet", src);
   s.completed = get<bool>(j, "completed", src);
   s.blocked_tolerance = get<double>(j, "blocked_tolerance_m", src);
   const json& run = field(j, "run", src, "");
@@ -73,6 +74,8 @@ RunSummary parse_summary(const json& j, const std::string& src) {
                      .position_error = get<double>(hs[k], "position_error_m", src, ak),
                      .peak_step = get<int>(hs[k], "peak_step", src, ak),
                      .reached = get<bool>(hs[k], "reached", src, ak)};
+      if (hs[k].contains("yarn_margin_m") && !hs[k]["yarn_margin_m"].is_null())
+        h.yarn_margin = get<double>(hs[k], "yarn_margin_m", src, ak);
       if (hs[k].contains("isolated_force_N"))
         h.isolated_force = get<double>(hs[k], "isolated_force_N", src, ak);
       if (h.heddle != static_cast<int>(k) + 1)

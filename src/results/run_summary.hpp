@@ -24,6 +24,9 @@ struct HeddleAtPick {
   /// The closed-form top force at the target position with the heddle's own yarn alone and no
   /// friction (src/harness/isolated_heddle.hpp) [N]; NaN in a summary written without it.
   double isolated_force = std::numeric_limits<double>::quiet_NaN();
+  /// Smallest margin of the yarn inside the eyelet over the pick (StepRecord::yarn_margin) [m]; NaN
+  /// in a summary written without it.
+  double yarn_margin = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PickResult {
@@ -34,6 +37,8 @@ struct PickResult {
 struct RunSummary {
   std::string name, case_file, loom_card, failure;
   int heddles = 0, picks = 0, blocked = 0;
+  /// (pick, heddle) pairs whose yarn left the eyelet at some step; -1 in a summary written without it.
+  int yarns_out_of_eyelet = -1;
   bool completed = false;
   double blocked_tolerance = 0;      // [m]
   std::vector<PickResult> per_pick;  ///< the finished picks
