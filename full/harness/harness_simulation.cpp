@@ -1,8 +1,8 @@
 #include "full/harness/harness_simulation.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "full/model/loads.hpp"
@@ -240,7 +240,9 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
   std::vector<const SolveStrategy*> retries;
   for (const SolveStrategy& r : settings_.retry_strategies)
     if (r.max_regenerations != settings_.max_regenerations ||
-        (!contact_->symmetric() && r.friction_secant_after != settings_.friction_secant_after))
+        (!contact_->symmetric() && r.friction_secant_after != settings_.friction_secant_after) ||
+        (r.damping_after >= 0 && r.damping != 1) ||
+        (r.max_iterations > 0 && r.max_iterations != settings_.newton.max_iterations))
       retries.push_back(&r);
   for (int s = first_step; s <= st.steps; ++s) {
     if (stop_) {
@@ -260,9 +262,14 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       // too, from the start it converged at once).
       x_ = x_before;
       contact_->restore(memory_before);
-      contact_->set_strategy(retries[k]->friction_secant_after, retries[k]->max_regenerations);
+      const SolveStrategy& retry = *retries[k];
+      contact_->set_strategy(retry.friction_secant_after, retry.max_regenerations);
+      NewtonSettings& ns = newton.settings();
+      if (retry.damping_after >= 0) ns.damping_after = retry.damping_after, ns.damping = retry.damping;
+      if (retry.max_iterations > 0) ns.max_iterations = retry.max_iterations;
       const PathResult again = path.follow(x_, (s - 1) * h, s * h);
       contact_->set_strategy(settings_.friction_secant_after, settings_.max_regenerations);
+      ns = settings_.newton;
       res.iterations += again.iterations, res.cutbacks += again.cutbacks, res.relaxed += again.relaxed;
       res.lambda = again.lambda, res.completed = again.completed;
       if (!again.completed) res.failure = again.failure;

@@ -46,6 +46,11 @@ namespace heddle::full {
 struct SolveStrategy {
   int friction_secant_after = 8;  ///< ContactSettings::secant_slip_after (-1: never)
   int max_regenerations = 8;      ///< ContactSettings::max_regenerations (0: no limit)
+  /// NewtonSettings::damping_after and damping (-1: the run's own), and the iteration limit
+  /// (0: the run's own).
+  int damping_after = -1;
+  double damping = 1;
+  int max_iterations = 0;
 };
 
 struct HarnessRunSettings {
@@ -114,9 +119,19 @@ struct HarnessRunSettings {
   /// the law's own tangent); some steps cycle between contact sets at 8 regenerations and converge
   /// at 16 (column 4, pick 29, step 98; column 1, pick 10, step 67), others not at 16 but at 32 or
   /// without a limit (column 4, pick 34, step 65; column 1, pick 10, step 69).
-  std::array<SolveStrategy, 3> retry_strategies = {{{.friction_secant_after = -1, .max_regenerations = 8},
+  /// The last, a relaxed Newton (corrections scaled by 0.3 from the 10th iteration, up to 300
+  /// iterations): interlock-28's column 1 at pick 6, step 66, where yarns 2 and 3 lie side by side
+  /// behind the eyelets along 80 contact points that open and close from one iterate to the next;
+  /// the first three retries circle there at 0.01 to 3 N, damped it converges in 132 iterations
+  /// (docs/harness-model.md, twelfth session).
+  std::array<SolveStrategy, 4> retry_strategies = {{{.friction_secant_after = -1, .max_regenerations = 8},
                                                     {.friction_secant_after = 8, .max_regenerations = 16},
-                                                    {.friction_secant_after = 8, .max_regenerations = 0}}};
+                                                    {.friction_secant_after = 8, .max_regenerations = 0},
+                                                    {.friction_secant_after = 8,
+                                                     .max_regenerations = 8,
+                                                     .damping_after = 10,
+                                                     .damping = 0.3,
+                                                     .max_iterations = 300}}};
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1

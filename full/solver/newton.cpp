@@ -251,6 +251,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
     // most the smaller radius, while a yarn and the heddle it rides on may swing together).
     for (const Term* t : problem_.terms())
       alpha = std::min(alpha, t->step_limit(x, dx));
+    if (settings_.damping_after >= 0 && res.iterations >= settings_.damping_after) alpha *= settings_.damping;
     for (Term* t : problem_.terms())
       t->newton_correction(x, dx, alpha);
     x_prev = x;

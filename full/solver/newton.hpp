@@ -63,6 +63,12 @@ struct NewtonSettings {
   /// Unsymmetric tangents (friction): GMRES on the symmetric part's LDLᵀ, switching to KLU LU for
   /// the rest of a solve once GMRES is slow (linear_solver.hpp); or one method throughout.
   SparseLinearSolver::Unsymmetric unsymmetric_solver = SparseLinearSolver::Unsymmetric::automatic;
+  /// From this iteration of a solve on (-1: never), every correction is scaled by `damping` (a
+  /// relaxed Newton). Where the contact set of two nearly parallel soft yarns opens and closes
+  /// from one iterate to the next, full corrections circle; damped ones descend, slowly but surely
+  /// (docs/harness-model.md, twelfth session).
+  int damping_after = -1;
+  double damping = 1;
   int line_search_steps = 6;  ///< halvings tried when a correction gives a non-finite residual
   /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving

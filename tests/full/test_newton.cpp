@@ -233,3 +233,33 @@ TEST_CASE("a fixed force scale replaces the first residual in the convergence te
     CHECK(res.residual_history.back() <= 1e-6 * res.reference_force + 1e-6);
   }
 }
+
+TEST_CASE("damped corrections end the limit cycle that full ones circle", "[full][newton]") {
+  // KinkedSpring again: full Newton maps x to −x. Damped by α from the second correction on,
+  // x → x − 2 α x = 0.4 x for α = 0.3: from x = −u, two full corrections bring x back to −u, then
+  // x_j = −0.4^j u, with the residual 2 √|x_j|. The test 1e-3 F_ref = 2e-3 √u first holds at
+  // 0.4^j <= 1e-6, j = 16: 18 corrections.
+  KinkedSpring spring;
+  StaticProblem problem(9, 1.0);
+  problem.add_term(spring);
+  for (int c = 1; c < 9; ++c)
+    problem.prescribe(c, 0.0);
+  const double u = 1e-4;
+  for (const double damping : {1.0, 0.3}) {
+    NewtonSolver newton(problem, {.max_iterations = 40,
+                                  .residual_tolerance = 1e-3,
+                                  .damping_after = 2,
+                                  .damping = damping});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+    x[0] = -u;
+    const NewtonResult r = newton.solve(x, 1);
+    INFO("damping " << damping);
+    if (damping == 1.0) {
+      CHECK(r.status == NewtonStatus::max_iterations);
+    } else {
+      REQUIRE(r.status == NewtonStatus::converged);
+      CHECK(r.iterations == 18);
+      CHECK(x[0] == Approx(-std::pow(0.4, 16) * u).epsilon(1e-9));
+    }
+  }
+}
