@@ -47,8 +47,8 @@ std::vector<int> mirror_index(const Matrix& A) {
 /// A copy of A without the stored entries that are zero together with their mirror (the diagonal is
 /// always kept), so that the factorization does not fill in on couplings that carry nothing: the
 /// tangent's pattern holds the blocks of every contact element, and an open contact's are zero. The
-/// kept pattern changes only when a contact opens or closes; its symbolic analysis is reused
-/// meanwhile.
+/// kept pattern changes when a contact closes, or opens between two Newton solves (within a solve
+/// what was kept stays); its symbolic analysis is reused meanwhile.
 class ZeroPruner {
  public:
   /// Updates B from A; returns a fingerprint of B's pattern (A's when nothing is pruned). Equal
@@ -66,12 +66,25 @@ class ZeroPruner {
     const double* a = A.valuePtr();
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
+    // Entries kept earlier in this Newton solve stay (both patterns are sorted by row within a
+    // column): a contact that opens for an iterate does not change the pattern back and forth.
+    const bool union_with_b = keep_previous_ && B_.rows() == A.rows();
+    const int* b_outer = B_.outerIndexPtr();
+    const int* b_inner = B_.innerIndexPtr();
     kept_.clear(), outer_.assign(A.outerSize() + 1, 0), inner_.clear();
     for (int j = 0; j < A.outerSize(); ++j) {
-      for (int k = outer[j]; k < outer[j + 1]; ++k)
-        if (inner[k] == j || a[k] != 0 || a[mirror_[k]] != 0) kept_.push_back(k), inner_.push_back(inner[k]);
+      int p = union_with_b ? b_outer[j] : 0;
+      const int p_end = union_with_b ? b_outer[j + 1] : 0;
+      for (int k = outer[j]; k < outer[j + 1]; ++k) {
+        while (p < p_end && b_inner[p] < inner[k])
+          ++p;
+        const bool before = p < p_end && b_inner[p] == inner[k];
+        if (inner[k] == j || a[k] != 0 || a[mirror_[k]] != 0 || before)
+          kept_.push_back(k), inner_.push_back(inner[k]);
+      }
       outer_[j + 1] = static_cast<int>(inner_.size());
     }
+    keep_previous_ = true;
     const bool same = B_.rows() == A.rows() && B_.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
                       std::equal(outer_.begin(), outer_.end(), B_.outerIndexPtr()) &&
                       std::equal(inner_.begin(), inner_.end(), B_.innerIndexPtr());
@@ -93,8 +106,13 @@ class ZeroPruner {
     return pruned_pattern_;
   }
   const Matrix& matrix() const { return B_; }
+  /// A Newton solve starts: the next pattern is what is nonzero then, whatever was kept before (so
+  /// that a solve does not depend on the ones before it, and a resumed run repeats an
+  /// uninterrupted one).
+  void restart() { keep_previous_ = false; }
 
  private:
+  bool keep_previous_ = false;
   std::vector<int> mirror_;  // of A's pattern
   std::uint64_t source_pattern_ = 0, pruned_pattern_ = 0;
   bool source_known_ = false;
@@ -367,6 +385,7 @@ void SparseLinearSolver::forget_failures() {
   impl_->indefinite_seen = false;
   impl_->slow_krylov_seen = false;
   impl_->klu.restart();
+  impl_->pruner.restart();
 }
 
 const char* SparseLinearSolver::method() const {
