@@ -91,7 +91,7 @@ ContactMemory get_contact(ByteReader& r) {
 void put_record(ByteWriter& w, const StepRecord& s) {
   w.put(s.step).put(s.pick).put(s.step_in_stage).put(s.stage_steps);
   w.put_vector(s.target).put_vector(s.z_top).put_vector(s.force).put_vector(s.eyelet_error);
-  w.put_vector(s.yarn_margin);
+  w.put_vector(s.yarn_margin).put(s.stabilization_force);
   w.put(s.iterations).put(s.cutbacks).put(s.contacts).put(s.seconds).put(s.relaxed).put(s.retried);
 }
 StepRecord get_record(ByteReader& r) {
@@ -99,7 +99,7 @@ StepRecord get_record(ByteReader& r) {
   s.step = r.get<int>(), s.pick = r.get<int>(), s.step_in_stage = r.get<int>(), s.stage_steps = r.get<int>();
   s.target = r.get_vector<int>(), s.z_top = r.get_vector<double>();
   s.force = r.get_vector<double>(), s.eyelet_error = r.get_vector<double>();
-  s.yarn_margin = r.get_vector<double>();
+  s.yarn_margin = r.get_vector<double>(), s.stabilization_force = r.get<double>();
   s.iterations = r.get<int>(), s.cutbacks = r.get<int>(), s.contacts = r.get<int>();
   s.seconds = r.get<double>(), s.relaxed = r.get<int>(), s.retried = r.get<int>();
   return s;
@@ -110,6 +110,7 @@ void put_state(ByteWriter& w, const SimulationState& s) {
   w.put(s.stage).put(s.step_in_stage).put(s.step_counter);
   put_report(w, s.report);
   w.put_vector(std::vector<double>(s.x.data(), s.x.data() + s.x.size()));
+  w.put_vector(std::vector<double>(s.x_previous.data(), s.x_previous.data() + s.x_previous.size()));
   put_contact(w, s.contact);
   w.put<std::uint64_t>(s.parts.size());
   for (const SimulationState& part : s.parts)
@@ -121,6 +122,8 @@ SimulationState get_state(ByteReader& r, int depth) {
   s.report = get_report(r);
   const std::vector<double> x = r.get_vector<double>();
   s.x = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  const std::vector<double> xp = r.get_vector<double>();
+  s.x_previous = Eigen::Map<const Eigen::VectorXd>(xp.data(), static_cast<Eigen::Index>(xp.size()));
   s.contact = get_contact(r);
   s.parts.resize(r.get_count(3 * sizeof(int)));
   if (!s.parts.empty() && depth > 0) r.fail("a part of a split state is split again");

@@ -21,7 +21,7 @@
 
 namespace heddle::full {
 
-inline constexpr std::uint32_t kCheckpointFormat = 5;
+inline constexpr std::uint32_t kCheckpointFormat = 6;
 
 struct HarnessCheckpoint {
   std::string case_file;  ///< as given when the run started

@@ -152,11 +152,16 @@ void HarnessSimulation::resume_from(const SimulationState& state) {
   if (state.x.size() != x_.size())
     throw std::invalid_argument("resume: the state has " + std::to_string(state.x.size()) +
                                 " DOFs, the model " + std::to_string(x_.size()));
+  if (state.x_previous.size() != 0 && state.x_previous.size() != x_.size())
+    throw std::invalid_argument("resume: the state's previous step has " +
+                                std::to_string(state.x_previous.size()) + " DOFs, the model " +
+                                std::to_string(x_.size()));
   resume_ = state;
 }
 
 bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, const StepCallback& on_step) {
   const int nh = case_.heddle_count();
+  if (first_step == 1) x_previous_.resize(0);  // another stage moves the supports another way
   StaticProblem p(model_.dof_count(), layout_.size);
   std::vector<NodalLoad> tension;
   std::vector<AnchorSpring> springs;
@@ -213,6 +218,12 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     for (int k = 0; k < nh; ++k)
       if (p.prescribed()[i].dof == top_z_dof[k]) reaction_index[k] = static_cast<int>(i);
 
+  std::vector<int> free_positions;
+  for (int n = 0; n < model_.node_count(); ++n)
+    for (int c = 0; c < 3; ++c)
+      if (!p.is_prescribed(BeamModel::dof(n, c))) free_positions.push_back(BeamModel::dof(n, c));
+  StabilizationTerm stabilization(std::move(free_positions));
+  p.add_term(stabilization);
   NewtonSolver newton(p, settings_.newton);
   const double h = 1.0 / st.steps;
   // Sub-steps: the largest prescribed motion of the stage over one step, in max_motion_per_solve.
@@ -242,7 +253,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     if (r.max_regenerations != settings_.max_regenerations ||
         (!contact_->symmetric() && r.friction_secant_after != settings_.friction_secant_after) ||
         (r.damping_after >= 0 && r.damping != 1) ||
-        (r.max_iterations > 0 && r.max_iterations != settings_.newton.max_iterations))
+        (r.max_iterations > 0 && r.max_iterations != settings_.newton.max_iterations) || r.stabilization > 0)
       retries.push_back(&r);
   for (int s = first_step; s <= st.steps; ++s) {
     if (stop_) {
@@ -251,11 +262,14 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       return false;
     }
     const auto t0 = SteadyClock::now();
-    Eigen::VectorXd x_before;     // the step's start, for the retries (x and the contact memory are
-    ContactMemory memory_before;  // the whole state a step starts from, as in a checkpoint)
-    if (!retries.empty()) x_before = x_, memory_before = contact_->memory();
+    const Eigen::VectorXd x_before = x_;  // the step's start, for the retries (x and the contact
+    ContactMemory memory_before;          // memory are the whole state a step starts from)
+    if (!retries.empty()) memory_before = contact_->memory();
+    Eigen::VectorXd velocity;  // the stage's motion per unit load factor over its last step
+    if (x_previous_.size() == x_.size()) velocity = (x_ - x_previous_) / h;
     PathResult res = path.follow(x_, (s - 1) * h, s * h);
     int retried = 0;
+    double stabilization_force = 0;
     for (std::size_t k = 0; !res.completed && k < retries.size(); ++k) {
       // From the step's start, not from its last converged sub-step: after the cut-backs that state
       // has slipped its way into where the first try failed (measured: from there the retry cycled
@@ -267,7 +281,11 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       NewtonSettings& ns = newton.settings();
       if (retry.damping_after >= 0) ns.damping_after = retry.damping_after, ns.damping = retry.damping;
       if (retry.max_iterations > 0) ns.max_iterations = retry.max_iterations;
+      stabilization.set_coefficient(retry.stabilization);
+      stabilization.begin_step(x_, (s - 1) * h, velocity);
       const PathResult again = path.follow(x_, (s - 1) * h, s * h);
+      if (again.completed) stabilization_force = stabilization.largest_force(x_, s * h);
+      stabilization.set_coefficient(0);
       contact_->set_strategy(settings_.friction_secant_after, settings_.max_regenerations);
       ns = settings_.newton;
       res.iterations += again.iterations, res.cutbacks += again.cutbacks, res.relaxed += again.relaxed;
@@ -292,6 +310,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       add_timings();
       return false;
     }
+    x_previous_ = x_before;
     if (!st.record) continue;
     ++rep.steps;
     StepRecord rec;
@@ -304,6 +323,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     rec.cutbacks = res.cutbacks;
     rec.relaxed = res.relaxed;
     rec.retried = retried;
+    rec.stabilization_force = stabilization_force;
     rec.contacts = static_cast<int>(contact_->element_count());
     const Eigen::VectorXd react = newton.reactions(x_, s * h);
     for (int k = 0; k < nh; ++k) {
@@ -327,6 +347,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
                  .step_counter = step_counter_,
                  .report = so_far,
                  .x = x_,
+                 .x_previous = x_previous_,
                  .contact = contact_->memory(),
                  .parts = {}});
     }
@@ -345,6 +366,7 @@ RunReport HarnessSimulation::run(const StepCallback& on_step, const StateCallbac
   if (resuming) {
     rep = resume_.report;
     x_ = resume_.x;
+    x_previous_ = resume_.x_previous;
     contact_->restore(resume_.contact);
     step_counter_ = resume_.step_counter;
   }

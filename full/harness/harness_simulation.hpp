@@ -51,6 +51,8 @@ struct SolveStrategy {
   int damping_after = -1;
   double damping = 1;
   int max_iterations = 0;
+  /// StabilizationTerm's c [N/m] (0: none): a drag against each free node's motion over the solve.
+  double stabilization = 0;
 };
 
 struct HarnessRunSettings {
@@ -124,14 +126,16 @@ struct HarnessRunSettings {
   /// behind the eyelets along 80 contact points that open and close from one iterate to the next;
   /// the first three retries circle there at 0.01 to 3 N, damped it converges in 132 iterations
   /// (docs/harness-model.md, twelfth session).
-  std::array<SolveStrategy, 4> retry_strategies = {{{.friction_secant_after = -1, .max_regenerations = 8},
-                                                    {.friction_secant_after = 8, .max_regenerations = 16},
-                                                    {.friction_secant_after = 8, .max_regenerations = 0},
-                                                    {.friction_secant_after = 8,
-                                                     .max_regenerations = 8,
-                                                     .damping_after = 10,
-                                                     .damping = 0.3,
-                                                     .max_iterations = 300}}};
+  std::array<SolveStrategy, 5> retry_strategies = {
+      {{.friction_secant_after = -1, .max_regenerations = 8},
+       {.friction_secant_after = 8, .max_regenerations = 16},
+       {.friction_secant_after = 8, .max_regenerations = 0},
+       {.friction_secant_after = 8,
+        .max_regenerations = 8,
+        .damping_after = 10,
+        .damping = 0.3,
+        .max_iterations = 300},
+       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 1}}};
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1
@@ -176,6 +180,9 @@ struct StepRecord {
   std::vector<double> yarn_margin;
   int iterations = 0, cutbacks = 0, contacts = 0;
   int relaxed = 0;  ///< solves of this step accepted at the relaxed residual (NewtonSettings)
+  /// The largest drag force of StabilizationTerm on one DOF at this step's converged state [N]; 0
+  /// unless the step converged on a stabilized retry.
+  double stabilization_force = 0;
   int retried = 0;  ///< 0: converged at the first try; k: on the k-th of HarnessRunSettings::retry_strategies
   double seconds = 0;
 };
@@ -206,6 +213,9 @@ struct SimulationState {
   int step_counter = 0;   ///< recorded steps so far (StepRecord::step of the last one)
   RunReport report;       ///< counters and timings so far
   Eigen::VectorXd x;
+  /// The converged state one step before x in the same stage (empty at a stage's start): the
+  /// stage's motion, for StabilizationTerm.
+  Eigen::VectorXd x_previous;
   ContactMemory contact;
   /// A run split into independent parts (SplitHarnessSimulation): each part's state, in order;
   /// x and contact are then empty.
@@ -265,6 +275,7 @@ class HarnessSimulation {
   std::unique_ptr<ContactTerm> contact_;
   std::unique_ptr<JunctionTerm> junctions_;
   Eigen::VectorXd x_;
+  Eigen::VectorXd x_previous_;  // SimulationState::x_previous
   int step_counter_ = 0;
   std::atomic<bool> stop_{false};
   std::vector<double> eyelet_offset_;  // top height minus eyelet-centre height, reference [m]

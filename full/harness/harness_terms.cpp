@@ -113,4 +113,31 @@ void AnchorSpringTerm::assemble(const Eigen::VectorXd& x, double load_factor, Ei
   }
 }
 
+void StabilizationTerm::declare_coupling(CouplingGraph& graph) const {
+  for (int i : dofs_)
+    graph.add_clique(std::vector<int>{i / kNodeDofs});
+}
+
+void StabilizationTerm::assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
+                                 TangentScatter* K) const {
+  lambda_seen_ = lambda;
+  if (c_ <= 0 || committed_.size() != x.size()) return;
+  Eigen::Matrix<double, kNodeDofs, kNodeDofs> block;
+  for (int i : dofs_) {
+    r[i] += c_ * (x[i] - anchor(i, lambda));
+    if (!K) continue;
+    block.setZero();
+    block(i % kNodeDofs, i % kNodeDofs) = c_;
+    K->add_block(i / kNodeDofs, i / kNodeDofs, block);
+  }
+}
+
+double StabilizationTerm::largest_force(const Eigen::VectorXd& x, double lambda) const {
+  double f = 0;
+  if (c_ <= 0 || committed_.size() != x.size()) return 0;
+  for (int i : dofs_)
+    f = std::max(f, c_ * std::abs(x[i] - anchor(i, lambda)));
+  return f;
+}
+
 }  // namespace heddle::full

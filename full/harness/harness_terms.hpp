@@ -14,6 +14,16 @@
 /// from `start` to `end`) pulling the node towards a fixed anchor, potential F |r − a|; its lateral
 /// stiffness F/|r − a| is that of a long spring.
 ///
+/// StabilizationTerm: an inertia-like drag for a solve that has no nearby static equilibrium to
+/// converge to (a yarn snapping past a part). Every free position DOF x_i gains the force
+///     c (x_i − a_i(λ)),   a(λ) = x_c + v (λ − λ_c),
+/// against its departure from the motion the stage had so far: x_c is the last committed state
+/// (the step's start, then each converged sub-step), at load factor λ_c, and v the motion per unit
+/// λ of the stage's last step (zero at a stage's first step). Where the harness moves steadily the
+/// force vanishes; where something snaps it resists the jump, as inertia would. Zero unless c > 0; a
+/// step converged with it is in equilibrium with those forces too, which the harness reports
+/// (StepRecord::stabilization_force).
+///
 /// Example:
 ///   JunctionTerm ties(model, {{.node_a = 10, .node_b = 11}});
 ///   AnchorSpringTerm spring({{.node = bottom, .anchor = a, .start = 0, .end = 1.0}});
@@ -64,6 +74,34 @@ class AnchorSpringTerm final : public Term {
 
  private:
   std::vector<AnchorSpring> springs_;
+};
+
+class StabilizationTerm final : public Term {
+ public:
+  /// `position_dofs`: the DOFs it acts on (node positions that are not prescribed).
+  explicit StabilizationTerm(std::vector<int> position_dofs) : dofs_(std::move(position_dofs)) {}
+  void declare_coupling(CouplingGraph& graph) const override;
+  void assemble(const Eigen::VectorXd& x, double load_factor, Eigen::VectorXd& r,
+                TangentScatter* K) const override;
+  /// A step starts at x, load factor λ, with the stage's motion per unit λ v (empty: none).
+  void begin_step(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd v) {
+    committed_ = x, lambda_committed_ = lambda, velocity_ = std::move(v);
+  }
+  void commit_step(const Eigen::VectorXd& x) override { committed_ = x, lambda_committed_ = lambda_seen_; }
+  /// c [N/m]; 0 turns the term off.
+  void set_coefficient(double c) { c_ = c; }
+  /// The largest drag force on one DOF at x, load factor λ [N].
+  double largest_force(const Eigen::VectorXd& x, double lambda) const;
+
+ private:
+  double anchor(int i, double lambda) const {
+    return committed_[i] + (velocity_.size() > 0 ? velocity_[i] * (lambda - lambda_committed_) : 0.0);
+  }
+  std::vector<int> dofs_;
+  double c_ = 0;
+  Eigen::VectorXd committed_, velocity_;
+  double lambda_committed_ = 0;
+  mutable double lambda_seen_ = 0;  // of the last assembly: the committed state's, at commit_step
 };
 
 }  // namespace heddle::full

@@ -174,6 +174,7 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
         }
         m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
         m.relaxed += r.relaxed, m.retried = std::max(m.retried, r.retried);
+        m.stabilization_force = std::max(m.stabilization_force, r.stabilization_force);
       }
       m.seconds = seconds_since(last_merge);
       last_merge = SteadyClock::now();

@@ -20,6 +20,7 @@ HarnessCheckpoint sample() {
   ck.state.report.krylov_iterations = 77, ck.state.report.relaxed_solves = 6;
   ck.state.report.retried_steps = 4;
   ck.state.x = Eigen::VectorXd::LinSpaced(18, -1.0, 2.0);
+  ck.state.x_previous = Eigen::VectorXd::LinSpaced(18, -1.5, 2.5);
   ck.state.contact.penalties[{0, 3}] = 125.0;
   ck.state.contact.history[{0, 3}] = {{1.25, 0.5, {1e-6, -2e-6, 0}}, {2.5, 0.5, {0, 0, 3e-7}}};
   ck.state.contact.sides_seen[{1, 2}] = {{0.5, 3.75, {0, 1, 0}}};
@@ -30,6 +31,8 @@ HarnessCheckpoint sample() {
     r.target = {1, 0}, r.z_top = {0.01 * s, -0.01}, r.force = {1.2, 0.8 + s}, r.eyelet_error = {1e-5, 2e-5};
     r.iterations = 10 + s, r.cutbacks = s % 2, r.contacts = 3, r.seconds = 0.25, r.relaxed = s - 1;
     r.retried = s == 2 ? 2 : 0;
+    r.yarn_margin = {2e-3, -1e-4 * s};
+    r.stabilization_force = s == 3 ? 2.5e-4 : 0.0;
     ck.records.push_back(r);
   }
   return ck;
@@ -55,6 +58,7 @@ TEST_CASE("checkpoint: decode(encode(c)) == c") {
   CHECK(b.state.report.retried_steps == 4);
   CHECK(b.state.report.seconds == 12.5);
   CHECK(b.state.x == a.state.x);
+  CHECK(b.state.x_previous == a.state.x_previous);
   CHECK(b.state.contact.penalties == a.state.contact.penalties);
   REQUIRE(b.state.contact.history.at({0, 3}).size() == 2);
   CHECK(b.state.contact.history.at({0, 3})[1].elastic_slip ==
@@ -70,6 +74,8 @@ TEST_CASE("checkpoint: decode(encode(c)) == c") {
   CHECK(b.records[2].relaxed == 2);
   CHECK(b.records[1].retried == 2);
   CHECK(b.records[2].retried == 0);
+  CHECK(b.records[2].yarn_margin == a.records[2].yarn_margin);
+  CHECK(b.records[2].stabilization_force == 2.5e-4);
   // Encoding is a function of the content: the same checkpoint gives the same bytes.
   CHECK(encode_checkpoint(b) == encode_checkpoint(a));
 }

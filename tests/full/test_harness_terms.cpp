@@ -102,3 +102,39 @@ TEST_CASE("anchor spring: constant force towards the anchor, tangent by central 
     CHECK((Kd.col(9 * n + c) - col).norm() <= 1e-6 * Kd.norm());
   }
 }
+
+TEST_CASE("stabilization: drag against the departure from the stage's motion, tangent c on its DOFs") {
+  JunctionFixture f;
+  const int n = f.strut.nodes.back();
+  const std::vector<int> dofs = {9 * n + 0, 9 * n + 2};  // y of that node is left out (prescribed)
+  StabilizationTerm drag(dofs);
+  const Eigen::VectorXd x0 = f.model.reference();
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(x0.size());
+  v[9 * n + 0] = 0.01, v[9 * n + 2] = -0.02;  // the stage's motion per unit load factor
+  drag.begin_step(x0, 0.3, v);
+  Eigen::VectorXd x = x0;
+  x.segment<3>(9 * n) += Eigen::Vector3d(0.004, 0.001, -0.002);
+  // Off (c = 0): nothing.
+  CHECK(residual(drag, x, 0.5).norm() == 0);
+  drag.set_coefficient(7.0);
+  // At λ = 0.5 the anchor has moved by v (0.5 − 0.3) = (0.002, 0, −0.004): the force is
+  // 7 (0.004 − 0.002) along x and 7 (−0.002 + 0.004) along z; y is not one of its DOFs.
+  const Eigen::VectorXd r = residual(drag, x, 0.5);
+  CHECK(r[9 * n + 0] == Approx(7 * 0.002).epsilon(1e-12));
+  CHECK(r[9 * n + 2] == Approx(7 * 0.002).epsilon(1e-12));
+  CHECK(r[9 * n + 1] == 0);
+  CHECK(std::abs(r.sum() - 2 * 7 * 0.002) < 1e-15);
+  CHECK(drag.largest_force(x, 0.5) == Approx(7 * 0.002).epsilon(1e-12));
+  // On the anchor's path the force is zero: steady motion is not resisted.
+  Eigen::VectorXd on_path = x0 + (0.9 - 0.3) * v;
+  CHECK(residual(drag, on_path, 0.9).norm() < 1e-15);
+  // Tangent: c on each of its DOFs' diagonal, nothing else.
+  const Eigen::MatrixXd K = dense_tangent(drag, f.model.node_count(), x);
+  CHECK(K(9 * n, 9 * n) == 7.0);
+  CHECK(K(9 * n + 2, 9 * n + 2) == 7.0);
+  CHECK(K.cwiseAbs().sum() == Approx(14.0).epsilon(1e-15));
+  // A converged sub-step moves the anchor there: at the same state and load factor, no force.
+  residual(drag, x, 0.5);
+  drag.commit_step(x);
+  CHECK(residual(drag, x, 0.5).norm() < 1e-15);
+}
