@@ -172,8 +172,12 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
   const int nh = c.heddle_count();
   std::vector<std::vector<PickHeddle>> picks(c.card.picks() + 1, std::vector<PickHeddle>(nh));
   std::vector<bool> finished(c.card.picks() + 1, false);  // the pick's last step converged
+  std::vector<double> drag(c.card.picks() + 1, 0.0);       // largest stabilization force [N]
+  int stabilized = 0;
   for (const full::StepRecord& s : steps) {
     finished[s.pick] = finished[s.pick] || s.step_in_stage == s.stage_steps;
+    drag[s.pick] = std::max(drag[s.pick], s.stabilization_force);
+    stabilized += s.stabilization_force > 0;
     for (int k = 0; k < nh; ++k) {
       PickHeddle& p = picks[s.pick][k];
       if (s.force[k] > p.peak_force) p.peak_force = s.force[k], p.peak_step = s.step;
@@ -202,7 +206,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
            {"position_error_m", p.position_error},
            {"yarn_margin_m", std::isfinite(p.yarn_margin) ? json(p.yarn_margin) : json(nullptr)}});
     }
-    per_pick.push_back({{"pick", pick}, {"heddles", heddles}});
+    per_pick.push_back({{"pick", pick}, {"stabilization_force_N", drag[pick]}, {"heddles", heddles}});
   }
   return {{"case", c.name},
           {"case_file", c.file},
@@ -214,6 +218,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
           {"blocked_tolerance_m", blocked_tolerance},
           {"blocked", blocked},
           {"yarns_out_of_eyelet", out_of_eyelet},
+          {"stabilized_steps", stabilized},
           {"per_pick", per_pick},
           {"run",
            {{"seconds", rep.seconds},
