@@ -284,7 +284,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       stabilization.set_coefficient(retry.stabilization);
       stabilization.begin_step(x_, (s - 1) * h, velocity);
       const PathResult again = path.follow(x_, (s - 1) * h, s * h);
-      if (again.completed) stabilization_force = stabilization.largest_force(x_, s * h);
+      if (again.completed) stabilization_force = stabilization.largest_committed_force();
       stabilization.set_coefficient(0);
       contact_->set_strategy(settings_.friction_secant_after, settings_.max_regenerations);
       ns = settings_.newton;

@@ -29,6 +29,7 @@
 ///   AnchorSpringTerm spring({{.node = bottom, .anchor = a, .start = 0, .end = 1.0}});
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 #include "full/model/beam_model.hpp"
@@ -85,13 +86,19 @@ class StabilizationTerm final : public Term {
                 TangentScatter* K) const override;
   /// A step starts at x, load factor λ, with the stage's motion per unit λ v (empty: none).
   void begin_step(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd v) {
-    committed_ = x, lambda_committed_ = lambda, velocity_ = std::move(v);
+    committed_ = x, lambda_committed_ = lambda, velocity_ = std::move(v), largest_committed_ = 0;
   }
-  void commit_step(const Eigen::VectorXd& x) override { committed_ = x, lambda_committed_ = lambda_seen_; }
+  /// A sub-step converged at x: its drag counts in largest_committed_force(), and the anchor moves there.
+  void commit_step(const Eigen::VectorXd& x) override {
+    largest_committed_ = std::max(largest_committed_, largest_force(x, lambda_seen_));
+    committed_ = x, lambda_committed_ = lambda_seen_;
+  }
   /// c [N/m]; 0 turns the term off.
   void set_coefficient(double c) { c_ = c; }
   /// The largest drag force on one DOF at x, load factor λ [N].
   double largest_force(const Eigen::VectorXd& x, double lambda) const;
+  /// The largest drag force on one DOF at the converged sub-steps since begin_step [N].
+  double largest_committed_force() const { return largest_committed_; }
 
  private:
   double anchor(int i, double lambda) const {
@@ -100,7 +107,7 @@ class StabilizationTerm final : public Term {
   std::vector<int> dofs_;
   double c_ = 0;
   Eigen::VectorXd committed_, velocity_;
-  double lambda_committed_ = 0;
+  double lambda_committed_ = 0, largest_committed_ = 0;
   mutable double lambda_seen_ = 0;  // of the last assembly: the committed state's, at commit_step
 };
 

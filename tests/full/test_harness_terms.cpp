@@ -133,8 +133,10 @@ TEST_CASE("stabilization: drag against the departure from the stage's motion, ta
   CHECK(K(9 * n, 9 * n) == 7.0);
   CHECK(K(9 * n + 2, 9 * n + 2) == 7.0);
   CHECK(K.cwiseAbs().sum() == Approx(14.0).epsilon(1e-15));
-  // A converged sub-step moves the anchor there: at the same state and load factor, no force.
+  // A converged sub-step moves the anchor there: at the same state and load factor, no force; its
+  // drag is what the step reports.
   residual(drag, x, 0.5);
   drag.commit_step(x);
   CHECK(residual(drag, x, 0.5).norm() < 1e-15);
+  CHECK(drag.largest_committed_force() == Approx(7 * 0.002).epsilon(1e-12));
 }
