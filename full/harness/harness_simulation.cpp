@@ -265,8 +265,6 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     const Eigen::VectorXd x_before = x_;  // the step's start, for the retries (x and the contact
     ContactMemory memory_before;          // memory are the whole state a step starts from)
     if (!retries.empty()) memory_before = contact_->memory();
-    Eigen::VectorXd velocity;  // the stage's motion per unit load factor over its last step
-    if (x_previous_.size() == x_.size()) velocity = (x_ - x_previous_) / h;
     PathResult res = path.follow(x_, (s - 1) * h, s * h);
     int retried = 0;
     double stabilization_force = 0;
@@ -282,7 +280,10 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       if (retry.damping_after >= 0) ns.damping_after = retry.damping_after, ns.damping = retry.damping;
       if (retry.max_iterations > 0) ns.max_iterations = retry.max_iterations;
       stabilization.set_coefficient(retry.stabilization);
-      stabilization.begin_step(x_, (s - 1) * h, velocity);
+      if (retry.stabilization > 0)  // with the stage's motion per unit load factor over its last step
+        stabilization.begin_step(
+            x_, (s - 1) * h,
+            x_previous_.size() == x_.size() ? Eigen::VectorXd((x_ - x_previous_) / h) : Eigen::VectorXd());
       const PathResult again = path.follow(x_, (s - 1) * h, s * h);
       if (again.completed) stabilization_force = stabilization.largest_committed_force();
       stabilization.set_coefficient(0);

@@ -113,11 +113,6 @@ void AnchorSpringTerm::assemble(const Eigen::VectorXd& x, double load_factor, Ei
   }
 }
 
-void StabilizationTerm::declare_coupling(CouplingGraph& graph) const {
-  for (int i : dofs_)
-    graph.add_clique(std::vector<int>{i / kNodeDofs});
-}
-
 void StabilizationTerm::assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
                                  TangentScatter* K) const {
   lambda_seen_ = lambda;

@@ -81,7 +81,8 @@ class StabilizationTerm final : public Term {
  public:
   /// `position_dofs`: the DOFs it acts on (node positions that are not prescribed).
   explicit StabilizationTerm(std::vector<int> position_dofs) : dofs_(std::move(position_dofs)) {}
-  void declare_coupling(CouplingGraph& graph) const override;
+  /// Only diagonal blocks, which every node has from its beam elements.
+  void declare_coupling(CouplingGraph&) const override {}
   void assemble(const Eigen::VectorXd& x, double load_factor, Eigen::VectorXd& r,
                 TangentScatter* K) const override;
   /// A step starts at x, load factor λ, with the stage's motion per unit λ v (empty: none).

@@ -192,6 +192,24 @@ constexpr int kMaxRefinements = 3;          // refinement steps on the true resi
 /// 5 ms more than the LDLᵀ of the symmetric part (docs/benchmarks.md).
 constexpr int kKrylovSwitch = 12;
 
+/// Iterative refinement of y for A y = b on the true residual: y += correction(b − A y) while each
+/// step at least halves ‖b − A y‖ and it is above kKrylovTolerance ‖b‖, at most kMaxRefinements
+/// times. `correct(r, d)` solves A d = r approximately and returns false when it fails.
+template <class Correct>
+bool refine(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& y, Correct correct) {
+  Eigen::VectorXd residual = b - A * y;
+  double norm = residual.norm();
+  for (int k = 0; k < kMaxRefinements && norm > kKrylovTolerance * b.norm(); ++k) {
+    Eigen::VectorXd correction;
+    if (!correct(residual, correction)) return false;
+    const Eigen::VectorXd better = y + correction;
+    Eigen::VectorXd r2 = b - A * better;
+    if (!(r2.norm() < 0.5 * norm)) break;  // stagnated at round-off
+    y = better, residual = std::move(r2), norm = residual.norm();
+  }
+  return true;
+}
+
 /// Symbolic analysis when the pattern is new, then the numeric factorization; timings and counts
 /// go into `stats`.
 template <class Solver>
@@ -326,19 +344,12 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       GmresResult g = gmres_right(apply_A, apply_Minv, b, y, gs);
       krylov_iterations += g.iterations;
       int solve_krylov = g.iterations;
-      bool converged = g.converged;
-      Eigen::VectorXd residual = b - A * y;
-      double norm = residual.norm();
-      for (int k = 0; converged && k < kMaxRefinements && norm > kKrylovTolerance * b.norm(); ++k) {
-        Eigen::VectorXd correction;  // A δ = b − A y, to the same relative tolerance
-        g = gmres_right(apply_A, apply_Minv, residual, correction, gs);
-        krylov_iterations += g.iterations;
-        solve_krylov += g.iterations;
-        const Eigen::VectorXd better = y + correction;
-        Eigen::VectorXd r2 = b - A * better;
-        if (!(r2.norm() < 0.5 * norm)) break;  // stagnated at round-off
-        y = better, residual = std::move(r2), norm = residual.norm();
-      }
+      const bool converged =
+          g.converged && refine(A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
+            g = gmres_right(apply_A, apply_Minv, r, d, gs);  // to the same relative tolerance
+            krylov_iterations += g.iterations, solve_krylov += g.iterations;
+            return true;
+          });
       if (solve_krylov > kKrylovSwitch) s.slow_krylov_seen = true;
       if (converged && y.allFinite()) break;
       ++lu_fallbacks;
@@ -353,19 +364,12 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
     case Method::klu: {
       // A pivoting LU is backward stable; refinement on the true residual, while each step at least
       // halves it, recovers what the pivot growth of a kept row order loses.
-      const Matrix& A = *s.unsymmetric;
       y = b;
-      bool ok = s.klu.solve(y);
-      Eigen::VectorXd residual = b - A * y;
-      double norm = residual.norm();
-      for (int k = 0; ok && k < kMaxRefinements && norm > kKrylovTolerance * b.norm(); ++k) {
-        Eigen::VectorXd correction = residual;
-        ok = s.klu.solve(correction);
-        const Eigen::VectorXd better = y + correction;
-        Eigen::VectorXd r2 = b - A * better;
-        if (!(r2.norm() < 0.5 * norm)) break;
-        y = better, residual = std::move(r2), norm = residual.norm();
-      }
+      const bool ok =
+          s.klu.solve(y) && refine(*s.unsymmetric, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
+            d = r;
+            return s.klu.solve(d);
+          });
       if (!ok || !y.allFinite())
         y = Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
       break;

@@ -19,7 +19,7 @@
 ///
 /// Before factorizing, entries stored as zero together with their mirror are dropped (the pattern
 /// holds the blocks of every contact element, and an open contact's are zero): on interlock-28's
-/// column 4 that halves the stored entries and divides the LDLᵀ's flops by four. The symbolic
+/// column 4 that leaves 58 % of the stored entries and a quarter of the LDLᵀ's flops. The symbolic
 /// analyses are kept while the pattern of what is left is unchanged.
 ///
 /// Example:
