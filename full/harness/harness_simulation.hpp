@@ -126,7 +126,10 @@ struct HarnessRunSettings {
   /// behind the eyelets along 80 contact points that open and close from one iterate to the next;
   /// the first three retries circle there at 0.01 to 3 N, damped it converges in 132 iterations
   /// (docs/harness-model.md, twelfth session).
-  std::array<SolveStrategy, 5> retry_strategies = {
+  /// Then two stabilized retries (StabilizationTerm, c = 1 and 10 N/m; each step's largest drag is
+  /// reported): column 1 at pick 15, step 79 converged at 1 N/m (drag 8.5e-5 N), column 4 at pick
+  /// 34, step 83 only at 10 N/m (drag 7.4e-3 N; docs/harness-model.md, thirteenth session).
+  std::array<SolveStrategy, 6> retry_strategies = {
       {{.friction_secant_after = -1, .max_regenerations = 8},
        {.friction_secant_after = 8, .max_regenerations = 16},
        {.friction_secant_after = 8, .max_regenerations = 0},
@@ -135,7 +138,8 @@ struct HarnessRunSettings {
         .damping_after = 10,
         .damping = 0.3,
         .max_iterations = 300},
-       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 1}}};
+       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 1},
+       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 10}}};
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1
