@@ -203,6 +203,13 @@ add_test(NAME "cli: simulate with a WIF card of the wrong width exits 2" COMMAND
 add_test(NAME "cli: simulate with a bad WIF card exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
          "-DARGS=simulate;${PROJECT_SOURCE_DIR}/cases/interlock-28/case.toml;--loom-card;${HEDDLE_CARDS}/bad-shaft.wif;--out;${CMAKE_CURRENT_BINARY_DIR}/simulate-bad-wif"
          -DNOT_CREATED=${CMAKE_CURRENT_BINARY_DIR}/simulate-bad-wif -P ${HEDDLE_EXPECT_EXIT})
+add_test(NAME "cli: simulate --columns 2 gives that column's rows of the whole run"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_columns.sh $<TARGET_FILE:heddle>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/case.toml ${CMAKE_CURRENT_BINARY_DIR}/simulate-columns)
+set_tests_properties("cli: simulate --columns 2 gives that column's rows of the whole run" PROPERTIES TIMEOUT 600)
+add_test(NAME "cli: simulate --columns naming a column the case lacks exits 2" COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:heddle> -DEXPECT=2
+         "-DARGS=simulate;${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/case.toml;--columns;1,3;--out;${CMAKE_CURRENT_BINARY_DIR}/simulate-bad-columns"
+         -DNOT_CREATED=${CMAKE_CURRENT_BINARY_DIR}/simulate-bad-columns -P ${HEDDLE_EXPECT_EXIT})
 add_test(NAME "cli: simulate with a WIF card equals the CSV card"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_wif.sh $<TARGET_FILE:heddle>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/case.toml ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/loom-card.csv

@@ -146,7 +146,7 @@ std::string encode_checkpoint(const HarnessCheckpoint& ck) {
     w.put(kMagic[i]);
   w.put(kCheckpointFormat);
   w.put_string(ck.case_file).put(ck.case_hash).put_string(ck.card_file).put(ck.card_hash);
-  w.put(ck.first_pick).put(ck.last_pick).put(ck.dofs);
+  w.put(ck.first_pick).put(ck.last_pick).put(ck.dofs).put_vector(ck.columns);
   put_state(w, ck.state);
   w.put<std::uint64_t>(ck.records.size());
   for (const StepRecord& rec : ck.records)
@@ -167,6 +167,7 @@ HarnessCheckpoint decode_checkpoint(const std::string& bytes, const std::string&
   ck.case_file = r.get_string(), ck.case_hash = r.get<std::uint64_t>();
   ck.card_file = r.get_string(), ck.card_hash = r.get<std::uint64_t>();
   ck.first_pick = r.get<int>(), ck.last_pick = r.get<int>(), ck.dofs = r.get<int>();
+  ck.columns = r.get_vector<int>();
   ck.state = get_state(r, 0);
   ck.records.resize(r.get_count(8 * sizeof(int)));
   for (StepRecord& rec : ck.records)

@@ -21,7 +21,7 @@
 
 namespace heddle::full {
 
-inline constexpr std::uint32_t kCheckpointFormat = 6;
+inline constexpr std::uint32_t kCheckpointFormat = 7;
 
 struct HarnessCheckpoint {
   std::string case_file;  ///< as given when the run started
@@ -29,6 +29,7 @@ struct HarnessCheckpoint {
   std::string card_file;
   std::uint64_t card_hash = 0;
   int first_pick = 1, last_pick = -1;
+  std::vector<int> columns;  ///< warp columns run (1-based, `--columns`); empty: all of the case's
   int dofs = 0;
   SimulationState state;
   std::vector<StepRecord> records;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -42,6 +43,7 @@ struct SimulateOptions {
   bool quiet = false;
   bool trace_newton = false;  // DIR/newton-trace.tsv
   bool no_split = false;      // one model even when the case has several warp columns
+  std::string columns;        // --columns: the warp columns to run, "1,4" or "2-5" (empty: all)
   int first_pick = 1, last_pick = -1;
   int checkpoint_every = 20;
   int vtu_every = 10;  // 0: no ParaView series
@@ -146,15 +148,51 @@ struct PickHeddle {
   int peak_step = 0;
 };
 
-std::string efforts_csv(const std::vector<full::StepRecord>& steps) {
+/// One row per step and heddle, the heddle by its number in the case (a run of some warp columns
+/// keeps the case's numbers).
+std::string efforts_csv(const HarnessCase& c, const std::vector<full::StepRecord>& steps) {
   std::ostringstream out;
   out.precision(10);
   out << "step,pick,heddle,target,z_top_m,force_N\n";
   for (const full::StepRecord& s : steps)
     for (std::size_t k = 0; k < s.force.size(); ++k)
-      out << s.step << ',' << s.pick << ',' << k + 1 << ',' << s.target[k] << ',' << s.z_top[k] << ','
-          << s.force[k] << '\n';
+      out << s.step << ',' << s.pick << ',' << c.heddle_number(static_cast<int>(k)) << ',' << s.target[k]
+          << ',' << s.z_top[k] << ',' << s.force[k] << '\n';
   return out.str();
+}
+
+/// `--columns`: a comma-separated list of warp column numbers (1-based) and ranges "a-b", each one
+/// the case has; returned ascending without repeats.
+std::vector<int> parse_columns(const std::string& text, const std::vector<int>& available) {
+  std::string have;
+  for (int col : available)
+    have += (have.empty() ? "" : " ") + std::to_string(col + 1);
+  auto fail = [&](const std::string& why) {
+    throw InputError("", 0, "--columns",
+                     "\"" + text + "\": " + why + " (the case has warp columns " + have + ")");
+  };
+  auto number = [&](const std::string& s) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      fail("\"" + s + "\" is not a column number");
+    return std::stoi(s);
+  };
+  std::vector<int> out;
+  std::stringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    const auto dash = item.find('-');
+    const int a = number(item.substr(0, dash));
+    const int b = dash == std::string::npos ? a : number(item.substr(dash + 1));
+    if (b < a) fail("the range " + item + " runs backwards");
+    for (int col = a; col <= b; ++col) {
+      if (std::find(available.begin(), available.end(), col - 1) == available.end())
+        fail("no warp column " + std::to_string(col));
+      out.push_back(col);
+    }
+  }
+  if (out.empty() || text.back() == ',') fail("give one or more column numbers, as in 1,4 or 2-5");
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 /// Each heddle's isolated level (isolated_heddle.hpp), once per run: summary.json is rewritten at
@@ -166,13 +204,30 @@ std::vector<IsolatedHeddle> isolated_levels(const HarnessCase& c, const HarnessL
   return out;
 }
 
+/// "warp columns 2, 5" / "warp column 4" / "all warp columns".
+std::string columns_text(const std::vector<int>& columns) {
+  if (columns.empty()) return "all warp columns";
+  std::string s = columns.size() == 1 ? "warp column" : "warp columns";
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    s += (k ? ", " : " ") + std::to_string(columns[k]);
+  return s;
+}
+
+/// The warp columns the run's case carries, 1-based.
+json columns_json(const HarnessCase& c) {
+  json out = json::array();
+  for (int col : warp_columns(c))
+    out.push_back(col + 1);
+  return out;
+}
+
 json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isolated,
                   const std::vector<full::StepRecord>& steps, const full::RunReport& rep,
                   double blocked_tolerance) {
   const int nh = c.heddle_count();
   std::vector<std::vector<PickHeddle>> picks(c.card.picks() + 1, std::vector<PickHeddle>(nh));
   std::vector<bool> finished(c.card.picks() + 1, false);  // the pick's last step converged
-  std::vector<double> drag(c.card.picks() + 1, 0.0);       // largest stabilization force [N]
+  std::vector<double> drag(c.card.picks() + 1, 0.0);      // largest stabilization force [N]
   int stabilized = 0;
   for (const full::StepRecord& s : steps) {
     finished[s.pick] = finished[s.pick] || s.step_in_stage == s.stage_steps;
@@ -181,7 +236,8 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
     for (int k = 0; k < nh; ++k) {
       PickHeddle& p = picks[s.pick][k];
       if (s.force[k] > p.peak_force) p.peak_force = s.force[k], p.peak_step = s.step;
-      if (k < static_cast<int>(s.yarn_margin.size())) p.yarn_margin = std::min(p.yarn_margin, s.yarn_margin[k]);
+      if (k < static_cast<int>(s.yarn_margin.size()))
+        p.yarn_margin = std::min(p.yarn_margin, s.yarn_margin[k]);
       if (s.step_in_stage == s.stage_steps) p.open_force = s.force[k], p.position_error = s.eyelet_error[k];
     }
   }
@@ -196,7 +252,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
       blocked += !reached;
       out_of_eyelet += p.yarn_margin < 0;
       heddles.push_back(
-          {{"heddle", k + 1},
+          {{"heddle", c.heddle_number(k)},
            {"target", c.card.rows[pick - 1][k]},
            {"open_shed_force_N", p.open_force},
            {"peak_force_N", p.peak_force},
@@ -212,6 +268,7 @@ json summary_json(const HarnessCase& c, const std::vector<IsolatedHeddle>& isola
           {"case_file", c.file},
           {"loom_card", c.card.source},
           {"heddles", nh},
+          {"columns", columns_json(c)},
           {"picks", c.card.picks()},
           {"completed", rep.completed},
           {"failure", rep.failure},
@@ -283,6 +340,22 @@ int run_simulate(const SimulateOptions& opt) {
   if (ck && (ck->case_hash != case_hash || ck->card_hash != card_hash))
     throw InputError(ck->case_hash != case_hash ? o.case_file : card_file.string(), 0, "--resume",
                      "the file changed since the checkpoint in " + o.resume + " was written");
+  // --columns: the case cut down to those warp columns' heddles and yarns, the board and the
+  // meshing of the whole case kept (column_case), so each column solves as in the whole run.
+  std::vector<int> columns =
+      o.columns.empty() ? std::vector<int>{} : parse_columns(o.columns, warp_columns(c));
+  if (ck) {
+    if (!o.columns.empty() && columns != ck->columns)
+      throw InputError("", 0, "--columns",
+                       "the checkpoint in " + o.resume + " ran " + columns_text(ck->columns));
+    columns = ck->columns;
+  }
+  if (!columns.empty()) {
+    std::vector<int> index;
+    for (int col : columns)
+      index.push_back(col - 1);
+    c = columns_case(c, index);
+  }
   // Several warp columns: one model per column, solved side by side (split_simulation.hpp), unless
   // --no-split; a resumed run keeps the way it was started.
   const bool split = ck ? !ck->state.parts.empty() : (!o.no_split && warp_columns(c).size() > 1);
@@ -375,13 +448,14 @@ int run_simulate(const SimulateOptions& opt) {
                                 .card_hash = card_hash,
                                 .first_pick = o.first_pick,
                                 .last_pick = o.last_pick,
+                                .columns = columns,
                                 .dofs = dofs,
                                 .state = state,
                                 .records = steps};
     write_file_atomically(out / kCheckpointName, full::encode_checkpoint(now));
     full::RunReport partial = state.report;
     partial.failure = "running: checkpoint after step " + std::to_string(state.step_counter);
-    write_results(out, efforts_csv(steps),
+    write_results(out, efforts_csv(c, steps),
                   summary_json(c, isolated, steps, partial, settings.blocked_tolerance));
   };
   if (split && !o.quiet && !ck)
@@ -392,7 +466,8 @@ int run_simulate(const SimulateOptions& opt) {
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   if (unsaved) append_to_series(series, unsaved_step, unsaved_step, *unsaved);
   const auto tr = SteadyClock::now();
-  write_results(out, efforts_csv(steps), summary_json(c, isolated, steps, rep, settings.blocked_tolerance));
+  write_results(out, efforts_csv(c, steps),
+                summary_json(c, isolated, steps, rep, settings.blocked_tolerance));
   if (!o.quiet && !steps.empty())
     std::fprintf(stderr, "report: %s (%.2f s)\n", (out / "report.html").c_str(), seconds_since(tr));
   if (!o.quiet && !series.entries.empty())
@@ -442,6 +517,9 @@ void add_simulate_command(CLI::App& app, int* status) {
   sim->add_flag("--no-split", o->no_split,
                 "solve a case of several warp columns as one model (default: one model per column, side by "
                 "side, checked for contact between columns at every step)");
+  sim->add_option("--columns", o->columns,
+                  "run only these warp columns, as in 4 or 1,3 or 2-5 (heddles keep their numbers; each "
+                  "column solves as in the whole run while the columns keep apart)");
   sim->add_flag("--trace-newton", o->trace_newton,
                 "write DIR/newton-trace.tsv: every Newton iterate's residual, where it is largest, and "
                 "the largest correction (diagnosing a run that stops)");

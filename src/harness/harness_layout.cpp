@@ -64,11 +64,15 @@ std::vector<int> warp_columns(const HarnessCase& c) {
 }
 
 HarnessCase column_case(const HarnessCase& c, int column, std::vector<int>* heddles) {
+  return columns_case(c, {column}, heddles);
+}
+
+HarnessCase columns_case(const HarnessCase& c, const std::vector<int>& columns, std::vector<int>* heddles) {
   HarnessCase sub = c;
   sub.heddles.clear(), sub.heddle_numbers.clear();
   std::vector<int> kept;
   for (int k = 0; k < c.heddle_count(); ++k)
-    if (c.heddles[k].column == column) {
+    if (std::find(columns.begin(), columns.end(), c.heddles[k].column) != columns.end()) {
       kept.push_back(k);
       sub.heddles.push_back(c.heddles[k]);
       sub.heddle_numbers.push_back(c.heddle_number(k));

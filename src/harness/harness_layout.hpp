@@ -101,5 +101,9 @@ std::vector<int> warp_columns(const HarnessCase& c);
 /// heddles, and heddle_numbers keeping the whole case's numbers. `heddles` (if not null) receives
 /// their indices in c.
 HarnessCase column_case(const HarnessCase& c, int column, std::vector<int>* heddles = nullptr);
+/// The same for the heddles of several warp columns (`heddle simulate --columns`), in the case's
+/// order of heddles.
+HarnessCase columns_case(const HarnessCase& c, const std::vector<int>& columns,
+                         std::vector<int>* heddles = nullptr);
 
 }  // namespace heddle

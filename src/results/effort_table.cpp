@@ -68,6 +68,8 @@ EffortTable parse_efforts_csv(const std::string& text, const std::string& source
     if (t.heddles == 0) {
       t.heddles = nh;
       t.target.resize(nh), t.force.resize(nh), t.z_top.resize(nh);
+      for (const Row& r : step_rows)
+        t.number.push_back(r.heddle);
     } else if (nh != t.heddles) {
       throw InputError(source, line_no, "heddle",
                        "step " + std::to_string(step_rows[0].step) + " has " + std::to_string(nh) +
@@ -93,10 +95,18 @@ EffortTable parse_efforts_csv(const std::string& text, const std::string& source
     } else if (r.pick != step_rows[0].pick) {
       throw InputError(source, number, "pick", "differs from the other rows of the step");
     }
-    if (r.heddle != static_cast<int>(step_rows.size()) + 1)
+    // The first step sets the heddles (increasing numbers); every later step has the same ones.
+    const std::size_t k = step_rows.size();
+    if (t.heddles > 0 && (k >= t.number.size() || r.heddle != t.number[k]))
       throw InputError(
           source, number, "heddle",
-          "expected heddle " + std::to_string(step_rows.size() + 1) + " of step " + std::to_string(r.step));
+          k < t.number.size()
+              ? "expected heddle " + std::to_string(t.number[k]) + " of step " + std::to_string(r.step)
+              : "step " + std::to_string(r.step) + " has more heddles than the first");
+    if (t.heddles == 0 && (r.heddle < 1 || (k > 0 && r.heddle <= step_rows.back().heddle)))
+      throw InputError(source, number, "heddle",
+                       "heddle numbers must be positive and increase within a step (got " +
+                           std::to_string(r.heddle) + ")");
     step_rows.push_back(r);
   }
   close_step(number);

@@ -50,8 +50,9 @@ std::string figures(const RunSummary& s, int picks_done) {
                                          fmt(s.blocked_tolerance * 1e3, 3) + " mm from its target)");
   if (s.yarns_out_of_eyelet >= 0)
     o += row("yarn out of its eyelet (heddle, pick)",
-             s.yarns_out_of_eyelet == 0 ? std::string("none")
-                                        : "<span class=\"failure\">" + std::to_string(s.yarns_out_of_eyelet) + "</span>");
+             s.yarns_out_of_eyelet == 0
+                 ? std::string("none")
+                 : "<span class=\"failure\">" + std::to_string(s.yarns_out_of_eyelet) + "</span>");
   for (const auto& [key, value] : s.linear_solver)
     o += row("linear solver: " + html_escape(key), fmt(value, 6));
   return o + "</table>\n";
@@ -90,7 +91,7 @@ std::string peak_table(const RunSummary& s) {
       if (p.heddles[k].open_shed_force > open->heddles[k].open_shed_force) open = &p;
       blocked += !p.heddles[k].reached;
     }
-    o += "<tr>" + td(std::to_string(k + 1)) + td(fmt(peak->heddles[k].peak_force)) +
+    o += "<tr>" + td(std::to_string(peak->heddles[k].heddle)) + td(fmt(peak->heddles[k].peak_force)) +
          td(std::to_string(peak->pick)) + td(std::to_string(peak->heddles[k].peak_step)) +
          td(fmt(open->heddles[k].open_shed_force)) + td(std::to_string(open->pick)) +
          td(std::to_string(blocked)) + "</tr>\n";
@@ -116,7 +117,7 @@ std::string isolated_table(const RunSummary& s) {
       l.isolated = h.isolated_force, l.sum += h.open_shed_force, ++l.count;
       l.low = std::min(l.low, h.open_shed_force), l.high = std::max(l.high, h.open_shed_force);
     }
-    rows += "<tr>" + td(std::to_string(k + 1));
+    rows += "<tr>" + td(std::to_string(s.per_pick.empty() ? k + 1 : s.per_pick.front().heddles[k].heddle));
     for (const Level& l : {level[1], level[0]}) {
       if (l.count == 0) {
         rows += td("-") + td("-") + td("-") + td("0");
@@ -142,6 +143,12 @@ std::string report_html(const EffortTable& t, const RunSummary& s) {
   if (t.heddles != s.heddles)
     throw InputError("summary.json", 0, "heddles",
                      std::to_string(s.heddles) + " heddles, efforts.csv has " + std::to_string(t.heddles));
+  for (const PickResult& p : s.per_pick)
+    for (int k = 0; k < s.heddles; ++k)
+      if (p.heddles[k].heddle != t.number[k])
+        throw InputError("summary.json", 0, "per_pick.heddles.heddle",
+                         "heddle " + std::to_string(p.heddles[k].heddle) + " where efforts.csv has heddle " +
+                             std::to_string(t.number[k]));
   std::string o =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Heddle report: " +
       html_escape(s.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";

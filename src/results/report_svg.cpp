@@ -31,10 +31,10 @@ std::string effort_panel(const EffortTable& t, const RunSummary& s, int k, const
   const int n = t.steps();
   const std::vector<double>& force = t.force[k];
   const double tick_step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
-  std::string o = "<svg class=\"effort-panel\" data-heddle=\"" + std::to_string(k + 1) + "\" width=\"" +
-                  attr(w) + "\" height=\"" + attr(h) + "\" viewBox=\"0 0 " + attr(w) + " " + attr(h) +
-                  "\" role=\"img\"><title>Heddle " + std::to_string(k + 1) +
-                  ": force at the top per step</title>\n";
+  const std::string heddle = std::to_string(t.number[k]);
+  std::string o = "<svg class=\"effort-panel\" data-heddle=\"" + heddle + "\" width=\"" + attr(w) +
+                  "\" height=\"" + attr(h) + "\" viewBox=\"0 0 " + attr(w) + " " + attr(h) +
+                  "\" role=\"img\"><title>Heddle " + heddle + ": force at the top per step</title>\n";
   o += "<rect class=\"plot-area\" x=\"" + attr(f.left) + "\" y=\"" + attr(f.top) + "\" width=\"" +
        attr(f.width) + "\" height=\"" + attr(f.height) + "\"/>\n";
   // Shading where the target is up, by runs of steps.
@@ -98,7 +98,7 @@ std::string effort_panel(const EffortTable& t, const RunSummary& s, int k, const
        std::to_string(t.step.front()) + "</text><text class=\"tick\" x=\"" + attr(f.left + f.width) +
        "\" y=\"" + attr(below) + "\" text-anchor=\"end\">" + std::to_string(t.step.back()) + "</text>\n";
   o += "<text class=\"panel-title\" x=\"" + attr(f.left + 3) + "\" y=\"" + attr(f.top + 11) + "\">heddle " +
-       std::to_string(k + 1) + "</text>\n</svg>\n";
+       heddle + "</text>\n</svg>\n";
   return o;
 }
 
@@ -155,16 +155,16 @@ std::string heat_map_svg(const RunSummary& s) {
   for (int k = 0; k < nh; ++k)
     if (k % hs == 0)
       o += "<text class=\"tick\" x=\"" + attr(left - 4) + "\" y=\"" + attr(top + (k + 0.5) * ch + 3) +
-           "\" text-anchor=\"end\">" + std::to_string(k + 1) + "</text>\n";
+           "\" text-anchor=\"end\">" + std::to_string(s.per_pick.front().heddles[k].heddle) + "</text>\n";
   for (int i = 0; i < np; ++i)
     for (int k = 0; k < nh; ++k) {
       const HeddleAtPick& x = s.per_pick[i].heddles[k];
       const double cx = left + i * cw, cy = top + k * ch;
       o += "<rect class=\"heat-cell\" data-pick=\"" + std::to_string(s.per_pick[i].pick) +
-           "\" data-heddle=\"" + std::to_string(k + 1) + "\" x=\"" + attr(cx) + "\" y=\"" + attr(cy) +
+           "\" data-heddle=\"" + std::to_string(x.heddle) + "\" x=\"" + attr(cx) + "\" y=\"" + attr(cy) +
            "\" width=\"" + attr(cw) + "\" height=\"" + attr(ch) + "\" fill=\"" +
            to_hex(colour_scale(unit_fraction(x.open_shed_force, lo, hi))) + "\"><title>pick " +
-           std::to_string(s.per_pick[i].pick) + ", heddle " + std::to_string(k + 1) + " (" +
+           std::to_string(s.per_pick[i].pick) + ", heddle " + std::to_string(x.heddle) + " (" +
            (x.target ? "up" : "down") + "): " + fmt(x.open_shed_force) + " N" +
            (x.reached ? "" : ", blocked") + "</title></rect>\n";
       if (!x.reached)

@@ -78,8 +78,14 @@ RunSummary parse_summary(const json& j, const std::string& src) {
         h.yarn_margin = get<double>(hs[k], "yarn_margin_m", src, ak);
       if (hs[k].contains("isolated_force_N"))
         h.isolated_force = get<double>(hs[k], "isolated_force_N", src, ak);
-      if (h.heddle != static_cast<int>(k) + 1)
-        throw InputError(src, 0, ak + "heddle", "expected heddle " + std::to_string(k + 1));
+      // Increasing numbers (1..n for a whole case, the case's own for some of its warp columns),
+      // the same in every pick.
+      if (!s.per_pick.empty() && h.heddle != s.per_pick.front().heddles[k].heddle)
+        throw InputError(src, 0, ak + "heddle",
+                         "expected heddle " + std::to_string(s.per_pick.front().heddles[k].heddle) +
+                             " as in the first pick");
+      if (h.heddle < 1 || (k > 0 && h.heddle <= p.heddles.back().heddle))
+        throw InputError(src, 0, ak + "heddle", "heddle numbers must be positive and increase");
       p.heddles.push_back(h);
     }
     s.per_pick.push_back(std::move(p));

@@ -31,7 +31,7 @@ struct HeddleAtPick {
 
 struct PickResult {
   int pick = 0;
-  std::vector<HeddleAtPick> heddles;  ///< heddle 1..n in order
+  std::vector<HeddleAtPick> heddles;  ///< in increasing order of heddle number, the same in every pick
 };
 
 struct RunSummary {
@@ -48,8 +48,8 @@ struct RunSummary {
   std::vector<std::pair<std::string, double>> linear_solver;
 };
 
-/// Throws InputError (source, field) when a field is missing or of the wrong type, or heddles are
-/// missing or out of order in a pick.
+/// Throws InputError (source, field) when a field is missing or of the wrong type, or a pick's
+/// heddles are missing, not in increasing order, or not those of the first pick.
 RunSummary parse_summary(const nlohmann::json& j, const std::string& source);
 
 /// Reads and parses the file: InputError with the line of a JSON syntax error.

@@ -15,6 +15,7 @@ HarnessCheckpoint sample() {
   ck.case_file = "/cases/a.toml", ck.case_hash = content_hash("a");
   ck.card_file = "/cases/card.csv", ck.card_hash = content_hash("1,0\n");
   ck.first_pick = 2, ck.last_pick = 5, ck.dofs = 18;
+  ck.columns = {2, 5};
   ck.state.stage = 3, ck.state.step_in_stage = 7, ck.state.step_counter = 41;
   ck.state.report.iterations = 900, ck.state.report.cutbacks = 4, ck.state.report.seconds = 12.5;
   ck.state.report.krylov_iterations = 77, ck.state.report.relaxed_solves = 6;
@@ -49,6 +50,7 @@ TEST_CASE("checkpoint: decode(encode(c)) == c") {
   CHECK(b.card_hash == a.card_hash);
   CHECK(b.first_pick == 2);
   CHECK(b.last_pick == 5);
+  CHECK(b.columns == std::vector<int>{2, 5});
   CHECK(b.state.stage == 3);
   CHECK(b.state.step_in_stage == 7);
   CHECK(b.state.step_counter == 41);

@@ -108,10 +108,42 @@ TEST_CASE("parse_efforts_csv names the line and field of bad input") {
   REQUIRE(error_of(head + "1,0,1,0,abc,1\n") == std::pair{2, std::string("z_top_m")});
   REQUIRE(error_of(head + "1,0,1,0,0\n") == std::pair{2, std::string("row")});
   REQUIRE(error_of(head + "1,0,1,2,0,1\n") == std::pair{2, std::string("target")});
-  REQUIRE(error_of(head + "1,0,2,0,0,1\n") == std::pair{2, std::string("heddle")});
+  REQUIRE(error_of(head + "1,0,0,0,0,1\n") == std::pair{2, std::string("heddle")});
+  REQUIRE(error_of(head + "1,0,2,0,0,1\n1,0,1,0,0,1\n") == std::pair{3, std::string("heddle")});
+  REQUIRE(error_of(head + "1,0,2,0,0,1\n2,0,3,0,0,1\n") == std::pair{3, std::string("heddle")});
   REQUIRE(error_of(head + "2,0,1,0,0,1\n1,0,1,0,0,1\n") == std::pair{3, std::string("step")});
   REQUIRE(error_of(head + "1,0,1,0,0,1\n1,0,2,0,0,1\n2,0,1,0,0,1\n") == std::pair{4, std::string("heddle")});
   REQUIRE(error_of(head) == std::pair{0, std::string("rows")});
+}
+
+TEST_CASE("a run of some warp columns keeps the case's heddle numbers through the report") {
+  // Heddles 12 and 14 of a larger case (heddle simulate --columns).
+  const std::string csv =
+      "step,pick,heddle,target,z_top_m,force_N\n"
+      "1,1,12,1,0.35,1.25\n1,1,14,0,0.3,0.75\n";
+  const EffortTable t = parse_efforts_csv(csv, "e.csv");
+  REQUIRE(t.number == std::vector<int>{12, 14});
+  json summary = synthetic().summary;
+  summary["heddles"] = 2, summary["picks"] = 1, summary["blocked"] = 0;
+  json hs = json::array();
+  for (int k : {12, 14})
+    hs.push_back({{"heddle", k},
+                  {"target", k == 12 ? 1 : 0},
+                  {"open_shed_force_N", k == 12 ? 1.25 : 0.75},
+                  {"peak_force_N", k == 12 ? 1.25 : 0.75},
+                  {"peak_step", 1},
+                  {"reached", true},
+                  {"position_error_m", 0.0}});
+  summary["per_pick"] = json::array({{{"pick", 1}, {"heddles", hs}}});
+  const std::string page = report_html(t, parse_summary(summary, "s.json"));
+  REQUIRE(count(page, "data-heddle=\"12\"") == 2);  // its effort panel and its heat-map cell
+  REQUIRE(count(page, "data-heddle=\"14\"") == 2);
+  REQUIRE(count(page, "data-heddle=\"1\"") == 0);
+  // The summary's heddles must be the table's, and increase.
+  summary["per_pick"][0]["heddles"][1]["heddle"] = 13;
+  REQUIRE_THROWS_AS(report_html(t, parse_summary(summary, "s.json")), heddle::InputError);
+  summary["per_pick"][0]["heddles"][1]["heddle"] = 11;
+  REQUIRE_THROWS_WITH(parse_summary(summary, "s.json"), Catch::Contains("per_pick[0].heddles[1].heddle"));
 }
 
 TEST_CASE("parse_summary names a missing or mistyped field") {
