@@ -39,6 +39,10 @@ std::string figures(const RunSummary& s, int picks_done) {
   std::string o = "<table id=\"figures\">\n";
   o += row("case", html_escape(s.name)) + row("case file", html_escape(s.case_file)) +
        row("loom card", html_escape(s.loom_card));
+  std::string columns;
+  for (int col : s.columns)
+    columns += (columns.empty() ? "" : ", ") + std::to_string(col);
+  if (!columns.empty()) o += row(s.columns.size() == 1 ? "warp column" : "warp columns", columns);
   o += row("heddles", std::to_string(s.heddles)) +
        row("picks finished", std::to_string(picks_done) + " of " + std::to_string(s.picks));
   o += row("run", s.completed ? "<span class=\"ok\">completed</span>"

@@ -39,6 +39,16 @@ RunSummary parse_summary(const json& j, const std::string& src) {
   s.failure = get<std::string>(j, "failure", src);
   s.heddles = get<int>(j, "heddles", src);
   s.picks = get<int>(j, "picks", src);
+  if (j.contains("columns")) {
+    const json& cols = j["columns"];
+    if (!cols.is_array()) throw InputError(src, 0, "columns", "has the wrong type: " + cols.dump());
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      if (!cols[k].is_number_integer())
+        throw InputError(src, 0, "columns[" + std::to_string(k) + "]",
+                         "has the wrong type: " + cols[k].dump());
+      s.columns.push_back(cols[k].get<int>());
+    }
+  }
   s.blocked = get<int>(j, "blocked", src);
   if (j.contains("yarns_out_of_eyelet")) s.yarns_out_of_eyelet = get<int>(j, "yarns_out_of_eyelet", src);
   s.completed = get<bool>(j, "completed", src);

@@ -37,6 +37,8 @@ struct PickResult {
 struct RunSummary {
   std::string name, case_file, loom_card, failure;
   int heddles = 0, picks = 0, blocked = 0;
+  /// The warp columns run (1-based); empty in a summary written without them.
+  std::vector<int> columns;
   /// (pick, heddle) pairs whose yarn left the eyelet at some step; -1 in a summary written without it.
   int yarns_out_of_eyelet = -1;
   bool completed = false;

@@ -135,7 +135,9 @@ TEST_CASE("a run of some warp columns keeps the case's heddle numbers through th
                   {"reached", true},
                   {"position_error_m", 0.0}});
   summary["per_pick"] = json::array({{{"pick", 1}, {"heddles", hs}}});
+  summary["columns"] = {4, 6};
   const std::string page = report_html(t, parse_summary(summary, "s.json"));
+  REQUIRE(page.find("<th class=\"l\">warp columns</th><td class=\"l\">4, 6</td>") != std::string::npos);
   REQUIRE(count(page, "data-heddle=\"12\"") == 2);  // its effort panel and its heat-map cell
   REQUIRE(count(page, "data-heddle=\"14\"") == 2);
   REQUIRE(count(page, "data-heddle=\"1\"") == 0);
