@@ -370,9 +370,17 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
             d = r;
             return s.klu.solve(d);
           });
-      if (!ok || !y.allFinite())
-        y = Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
-      break;
+      if (ok && y.allFinite()) break;
+      // A kept row order can lose more than refinement recovers: factorize with UMFPACK, as the
+      // GMRES path does when it stalls.
+      ++lu_fallbacks;
+      solve_seconds += seconds_since(t0);
+      if (!factor(s.lu, *s.unsymmetric, s.lu_ready, s.lu_pattern, s.unsymmetric_pattern, *this)) {
+        s.active = Method::none;
+        return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+      }
+      s.active = Method::lu;
+      return solve(b);
     }
     case Method::lu:
       y = s.lu.solve(b);

@@ -63,7 +63,7 @@ class SparseLinearSolver {
   int analyses = 0;
   int factorizations = 0;
   int krylov_iterations = 0;  ///< GMRES iterations over all unsymmetric solves
-  int lu_fallbacks = 0;       ///< unsymmetric solves that GMRES did not finish
+  int lu_fallbacks = 0;       ///< unsymmetric solves that GMRES or KLU did not finish (UMFPACK then)
 
  private:
   struct Impl;

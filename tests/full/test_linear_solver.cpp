@@ -140,6 +140,23 @@ TEST_CASE("linear solver: unsymmetric tangents by KLU LU, its row order kept whi
     REQUIRE(ls.factorize(B, 7, false));
     CHECK(relative_error(B, ls.solve(b), b) < 1e-9);
   }
+  SECTION("a matrix whose first pivot has become exactly zero, on the pattern of one factorized before") {
+    const Matrix A = chain(n, 0.01, false);
+    SparseLinearSolver ls;
+    ls.set_unsymmetric_method(SparseLinearSolver::Unsymmetric::klu);
+    REQUIRE(ls.factorize(A, 7, false));
+    Matrix B = A;
+    B.coeffRef(0, 0) = 0.0;
+    REQUIRE(ls.factorize(B, 7, false));
+    const Eigen::VectorXd y = ls.solve(b);
+    // The kept row order would divide by the zero: klu_refactor reports it and KLU pivots again, so
+    // KLU solves it (no fallback to UMFPACK). Measured: this holds with the pivot growth check off,
+    // so this section does not test that check.
+    REQUIRE(y.allFinite());
+    CHECK(relative_error(B, y, b) < 1e-9);
+    CHECK(std::string(ls.method()) == "KLU LU");
+    CHECK(ls.lu_fallbacks == 0);
+  }
 }
 
 TEST_CASE("linear solver: couplings stored as zeros are left out of the factorization") {
