@@ -322,8 +322,8 @@ HeddleSpec read_heddle(const CaseTable& t) {
 
 YarnSpec read_yarn(const CaseTable& t) {
   t.only_keys({"radius", "young", "poisson", "bending_factor", "torsion_factor", "tension", "length",
-               "column_pitch", "layer_pitch_fabric", "layer_pitch_letoff", "letoff_drop", "element_size_near",
-               "element_size_far"});
+               "column_pitch", "layer_pitch_fabric", "layer_pitch_letoff", "layer_pitch_y", "letoff_drop",
+               "element_size_near", "element_size_far"});
   const YarnSpec d = default_yarn();
   YarnSpec y;
   y.section = d.section;
@@ -334,6 +334,7 @@ YarnSpec read_yarn(const CaseTable& t) {
   y.column_pitch = t.real("column_pitch", d.column_pitch, kPositive);
   y.layer_pitch_fabric = t.real("layer_pitch_fabric", d.layer_pitch_fabric, kPositive);
   y.layer_pitch_letoff = t.real("layer_pitch_letoff", d.layer_pitch_letoff, kPositive);
+  y.layer_pitch_y = t.real("layer_pitch_y", d.layer_pitch_y, kAnyReal);
   y.letoff_drop = t.real("letoff_drop", d.letoff_drop, kAnyReal);
   y.element_size_near = t.real("element_size_near", d.element_size_near, kNonNegative);  // 0: automatic
   y.element_size_far = t.real("element_size_far", d.element_size_far, kPositive);

@@ -55,6 +55,7 @@ struct YarnSpec {
   double column_pitch = 0;        ///< y spacing of warp columns at both ends [m]
   double layer_pitch_fabric = 0;  ///< z spacing of layers at the fabric end [m]
   double layer_pitch_letoff = 0;  ///< z spacing of layers at the let-off end [m]
+  double layer_pitch_y = 0;       ///< y shift from one layer to the next at both ends [m]
   double letoff_drop = 0;         ///< z of the let-off end of layer 0 minus that of its fabric end [m]
   double element_size_near = 0;   ///< element length within the heddle zone [m]
   double element_size_far = 0;    ///< element length far from it [m]

@@ -53,6 +53,9 @@ double letoff_z(const HarnessCase& c, int layer) {
 double column_y(const HarnessCase& c, int column) {
   return column * c.yarn.column_pitch;
 }
+double yarn_end_y(const HarnessCase& c, int column, int layer) {
+  return column_y(c, column) + layer * c.yarn.layer_pitch_y;
+}
 
 std::vector<int> warp_columns(const HarnessCase& c) {
   std::vector<int> columns;
@@ -276,8 +279,8 @@ HarnessLayout build_layout(const HarnessCase& c) {
     ly.heddle = k;
     ly.fabric_start = Vector3d(0, yarn_y[k], fabric_z(c, as.layer));
     ly.letoff_start = Vector3d(L, yarn_y[k], letoff_z(c, as.layer));
-    ly.fabric_nominal = Vector3d(0, column_y(c, as.column), fabric_z(c, as.layer));
-    ly.letoff_nominal = Vector3d(L, column_y(c, as.column), letoff_z(c, as.layer));
+    ly.fabric_nominal = Vector3d(0, yarn_end_y(c, as.column, as.layer), fabric_z(c, as.layer));
+    ly.letoff_nominal = Vector3d(L, yarn_end_y(c, as.column, as.layer), letoff_z(c, as.layer));
     ly.beam =
         add_beam(h, "yarn " + std::to_string(c.heddle_number(k)), PartKind::yarn, -1, k, c.yarn.section,
                  yarn_points(c.yarn, near_element_size(c), ly.fabric_start, ly.letoff_start,

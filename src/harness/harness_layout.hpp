@@ -91,8 +91,11 @@ double near_element_size(const HarnessCase& c);
 /// z of the fabric end (x = 0) and of the let-off end (x = L) of a yarn of `layer`.
 double fabric_z(const HarnessCase& c, int layer);
 double letoff_z(const HarnessCase& c, int layer);
-/// y of the yarn ends of warp `column`.
+/// y of warp `column` (its layer 0's yarn ends).
 double column_y(const HarnessCase& c, int column);
+/// y of the ends of the yarn of `column` and `layer`: the column's y shifted by `layer_pitch_y` per
+/// layer, so that with a shift the column's yarns do not lie in one vertical plane.
+double yarn_end_y(const HarnessCase& c, int column, int layer);
 
 /// The warp columns the case's heddles carry, ascending.
 std::vector<int> warp_columns(const HarnessCase& c);

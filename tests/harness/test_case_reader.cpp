@@ -146,6 +146,7 @@ length = 1.2
 column_pitch = 0.002
 layer_pitch_fabric = 0.001
 layer_pitch_letoff = 0.01
+layer_pitch_y = -3e-4
 letoff_drop = -0.02
 element_size_near = 2e-3
 element_size_far = 0.04
@@ -209,6 +210,7 @@ penetration_fraction = 0.1
   CHECK(c.yarn.column_pitch == 0.002);
   CHECK(c.yarn.layer_pitch_fabric == 0.001);
   CHECK(c.yarn.layer_pitch_letoff == 0.01);
+  CHECK(c.yarn.layer_pitch_y == -3e-4);
   CHECK(c.yarn.letoff_drop == -0.02);
   CHECK(c.yarn.element_size_near == 2e-3);
   CHECK(c.yarn.element_size_far == 0.04);
@@ -271,6 +273,7 @@ TEST_CASE("case reader: defaults of the optional fields", "[harness][case_reader
   CHECK(c.yarn.column_pitch == 0);
   CHECK(c.yarn.layer_pitch_fabric == 0);
   CHECK(c.yarn.layer_pitch_letoff == 0);
+  CHECK(c.yarn.layer_pitch_y == 0);
   CHECK(c.yarn.letoff_drop == 0);
   CHECK(c.yarn.element_size_near == 0);
   CHECK(c.yarn.element_size_far == 0.05);
@@ -363,6 +366,7 @@ TEST_CASE("case reader: out-of-range values", "[harness][case_reader]") {
       {"[yarn]", "column_pitch = 0", "yarn.column_pitch", "> 0"},
       {"[yarn]", "element_size_near = -1e-3", "yarn.element_size_near", ">= 0"},
       {"[yarn]", "letoff_drop = nan", "yarn.letoff_drop", "must be finite"},
+      {"[yarn]", "layer_pitch_y = inf", "yarn.layer_pitch_y", "must be finite"},
       {"[shed]", "friction = -0.1", "shed.friction", "must be >= 0"},
       {"[shed]", "penetration_fraction = 1", "shed.penetration_fraction", "must be in (0, 1), got 1"},
       {"[shed]", "penetration_fraction = 0", "shed.penetration_fraction", "(0, 1)"},

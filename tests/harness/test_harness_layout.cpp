@@ -87,6 +87,30 @@ TEST_CASE("layout: a yarn that starts out through another heddle gets the side o
   }
 }
 
+TEST_CASE("layout: layer_pitch_y shifts each layer's yarn ends, at both ends, by its layer",
+          "[harness][layout]") {
+  HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
+  const HarnessLayout plane = build_layout(c);
+  c.yarn.layer_pitch_y = 0.25e-3;
+  const HarnessLayout shifted = build_layout(c);
+  REQUIRE(shifted.yarns.size() == plane.yarns.size());
+  for (std::size_t k = 0; k < shifted.yarns.size(); ++k) {
+    const int layer = c.heddles[k].layer;
+    const double dy = 0.25e-3 * layer;
+    INFO("yarn " << k + 1 << ", layer " << layer);
+    CHECK(shifted.yarns[k].fabric_nominal.y() ==
+          Approx(plane.yarns[k].fabric_nominal.y() + dy).margin(1e-15));
+    CHECK(shifted.yarns[k].letoff_nominal.y() ==
+          Approx(plane.yarns[k].letoff_nominal.y() + dy).margin(1e-15));
+    // Only y moves, and the starting configuration (beside the hole line) is the same.
+    CHECK(shifted.yarns[k].fabric_nominal.z() == plane.yarns[k].fabric_nominal.z());
+    CHECK(shifted.yarns[k].letoff_nominal.x() == plane.yarns[k].letoff_nominal.x());
+    CHECK(shifted.yarns[k].fabric_start == plane.yarns[k].fabric_start);
+  }
+  // Two layers of one column now end at different y.
+  CHECK(shifted.yarns[0].fabric_nominal.y() != shifted.yarns[2].fabric_nominal.y());
+}
+
 TEST_CASE("layout: a yarn that would start inside another heddle's eyelet is refused", "[harness][layout]") {
   HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
   c.yarn.layer_pitch_letoff = c.yarn.layer_pitch_fabric;  // layers close together at the heddles
