@@ -284,8 +284,11 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
         stabilization.begin_step(
             x_, (s - 1) * h,
             x_previous_.size() == x_.size() ? Eigen::VectorXd((x_ - x_previous_) / h) : Eigen::VectorXd());
-      const PathResult again = path.follow(x_, (s - 1) * h, s * h);
+      PathResult again = path.follow(x_, (s - 1) * h, s * h);
       if (again.completed) stabilization_force = stabilization.largest_committed_force();
+      if (again.completed && retry.stabilization > 0)
+        stabilization_force = release_drag(newton, stabilization, retry.stabilization, s * h,
+                                           settings_.stabilization_releases, x_, again.iterations);
       stabilization.set_coefficient(0);
       contact_->set_strategy(settings_.friction_secant_after, settings_.max_regenerations);
       ns = settings_.newton;

@@ -140,6 +140,10 @@ struct HarnessRunSettings {
         .max_iterations = 300},
        {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 1},
        {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 10}}};
+  /// After a stabilized retry converged, its drag is released at the step's end by at most this many
+  /// more solves (pseudo-time continuation: the anchor follows the state, c halves; release_drag in
+  /// harness_simulation.cpp), so that the step ends at an equilibrium; 0: the step keeps its drag.
+  int stabilization_releases = 30;
   /// Keep contact sides at beam ends joined by a junction (the end zone without sides only at free
   /// ends; DetectionSettings::joined_ends). Off: with it column 1 keeps yarn 2 out of heddle 4's
   /// strut window, as it should, but interlock-28 stopped in its transition (column 2) and column 1

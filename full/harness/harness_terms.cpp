@@ -135,4 +135,28 @@ double StabilizationTerm::largest_force(const Eigen::VectorXd& x, double lambda)
   return f;
 }
 
+double release_drag(NewtonSolver& newton, StabilizationTerm& stabilization, double c, double lambda,
+                    int max_releases, Eigen::VectorXd& x, int& iterations) {
+  double drag = stabilization.largest_committed_force();
+  const NewtonSettings& ns = newton.settings();
+  const double tolerance = ns.residual_tolerance * (ns.force_scale > 0 ? ns.force_scale : 1.0);
+  for (int k = 0; k < max_releases && drag > tolerance; ++k) {
+    stabilization.set_coefficient(c);
+    stabilization.begin_step(x, lambda, Eigen::VectorXd());
+    Eigen::VectorXd trial = x;
+    const NewtonResult nr = newton.solve(trial, lambda);
+    iterations += nr.iterations;
+    if (nr.status != NewtonStatus::converged) {
+      c *= 2;
+      continue;
+    }
+    x = trial;
+    newton.commit_step(x);
+    drag = stabilization.largest_committed_force();
+    c *= 0.5;
+  }
+  stabilization.set_coefficient(0);
+  return drag;
+}
+
 }  // namespace heddle::full

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "full/model/beam_model.hpp"
+#include "full/solver/newton.hpp"
 #include "full/solver/term.hpp"
 
 namespace heddle::full {
@@ -111,5 +112,18 @@ class StabilizationTerm final : public Term {
   double lambda_committed_ = 0, largest_committed_ = 0;
   mutable double lambda_seen_ = 0;  // of the last assembly: the committed state's, at commit_step
 };
+
+/// After a stabilized solve converged at load factor λ with drag, the drag is released at that λ:
+/// the anchor moves to the converged state and the solve is repeated, with c halved after each
+/// converged release (doubled back after a failed one, whose state is dropped), until the largest
+/// drag is within the residual criterion or `max_releases` solves were made. This is pseudo-time
+/// continuation (Kelley & Keyes, SIAM J. Numer. Anal. 35(2), 1998) on the viscous drag: where the
+/// stabilized solve stopped partway through a snap (a yarn slipping past a ring), the releases let it
+/// finish at the same prescribed motion, so the step ends at an equilibrium instead of leaving its
+/// drag to the next step. Call it after the stabilized solve's commit_step, with c its coefficient.
+/// Returns the drag left [N] (the last release's; the stabilized solve's when none was needed);
+/// adds the releases' Newton iterations to `iterations`. Leaves the term's coefficient at 0.
+double release_drag(NewtonSolver& newton, StabilizationTerm& stabilization, double c, double lambda,
+                    int max_releases, Eigen::VectorXd& x, int& iterations);
 
 }  // namespace heddle::full

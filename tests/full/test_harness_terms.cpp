@@ -3,6 +3,8 @@
 #include <random>
 
 #include "full/harness/harness_terms.hpp"
+#include "full/model/beam_term.hpp"
+#include "full/model/loads.hpp"
 #include "full/solver/block_sparsity.hpp"
 
 using namespace heddle::full;
@@ -139,4 +141,67 @@ TEST_CASE("stabilization: drag against the departure from the stage's motion, ta
   drag.commit_step(x);
   CHECK(residual(drag, x, 0.5).norm() < 1e-15);
   CHECK(drag.largest_committed_force() == Approx(7 * 0.002).epsilon(1e-12));
+}
+
+TEST_CASE("stabilization: releasing the drag ends at the unstabilized equilibrium") {
+  // A cantilever 0.8 m long (r = 2 mm, E = 70 GPa; tip stiffness 3 EI / L³ = 5.2 N/m) with a
+  // small tip load: solved plainly, and with a drag of c = 20 N/m anchored at the unloaded state,
+  // which holds the tip back to about a fifth of its deflection. The releases must bring it to the
+  // plain solution: an independent solve of the same equilibrium.
+  BeamModel model;
+  const SectionMoments section = SectionMoments::circle(2e-3);
+  const int prop = model.add_property("beam", section, {.young = 70e9, .poisson = 0.3});
+  const int tip = model.add_straight_beam("beam", {0, 0, 0}, {0.8, 0, 0}, {0, 1, 0}, 8, prop).nodes.back();
+  const double P = 0.05 * 3 * 70e9 * section.I1 / (0.8 * 0.8);  // tip deflection 5 % of L, linearly
+  const Eigen::VectorXd X = model.reference();
+  auto solve = [&](double c, int releases, double* drag_left, int* release_iterations) {
+    BeamTerm beams(model);
+    NodalLoadTerm load({{BeamModel::dof(tip, 1), P}});
+    StaticProblem problem(model.dof_count(), 0.8);
+    problem.add_term(beams);
+    problem.add_term(load);
+    for (int k = 0; k < 9; ++k)
+      problem.prescribe(k, X[k]);
+    std::vector<int> free_positions;
+    for (int n = 1; n < model.node_count(); ++n)
+      for (int k = 0; k < 3; ++k)
+        free_positions.push_back(BeamModel::dof(n, k));
+    StabilizationTerm drag(free_positions);
+    problem.add_term(drag);
+    NewtonSolver newton(problem, {.max_iterations = 60, .residual_tolerance = 1e-10, .force_scale = P});
+    Eigen::VectorXd x = X;
+    drag.set_coefficient(c);
+    drag.begin_step(x, 0, Eigen::VectorXd());
+    REQUIRE(newton.solve(x, 1).status == NewtonStatus::converged);
+    newton.commit_step(x);
+    if (c > 0) {
+      *drag_left = drag.largest_committed_force();
+      *release_iterations = 0;
+      *drag_left = release_drag(newton, drag, c, 1, releases, x, *release_iterations);
+    }
+    return x;
+  };
+  double unused = 0;
+  int unused_iterations = 0;
+  const Eigen::VectorXd plain = solve(0, 0, &unused, &unused_iterations);
+  const double deflection = plain[BeamModel::dof(tip, 1)];
+  REQUIRE(deflection > 0.03);
+
+  SECTION("no release: the drag holds the tip back") {
+    double drag = 0;
+    int iterations = 0;
+    const Eigen::VectorXd held = solve(20, 0, &drag, &iterations);
+    CHECK(held[BeamModel::dof(tip, 1)] < 0.5 * deflection);
+    CHECK(drag > 0.1 * P);
+    CHECK(iterations == 0);
+  }
+  SECTION("released: the plain equilibrium, with the drag within the residual criterion") {
+    double drag = 0;
+    int iterations = 0;
+    const Eigen::VectorXd released = solve(20, 40, &drag, &iterations);
+    CHECK(drag <= 1e-10 * P);
+    CHECK(iterations > 0);
+    CHECK(std::abs(released[BeamModel::dof(tip, 1)] - deflection) < 1e-6 * deflection);
+    CHECK((released - plain).lpNorm<Eigen::Infinity>() < 1e-6 * deflection);
+  }
 }
