@@ -429,16 +429,34 @@ int run_simulate(const SimulateOptions& opt) {
       }
     }
     if (o.quiet) return;
-    // On a terminal one line rewritten in place; in a log a line every 10 steps and at stage ends.
-    if (!tty && s.step % 10 != 0 && s.step_in_stage != s.stage_steps) return;
+    // On a terminal one line rewritten in place; in a log a line every 10 steps, at stage ends, and
+    // for every step that was retried or took more than kSlowStep (where a long run spends its time).
+    constexpr double kSlowStep = 30;  // [s]
+    const bool notable = s.retried > 0 || s.seconds > kSlowStep;
+    if (!tty && s.step % 10 != 0 && s.step_in_stage != s.stage_steps && !notable) return;
     const double elapsed = seconds_since(t0);
     const double left = elapsed / std::max(1, s.step - first_step) * (planned - s.step);
-    std::fprintf(stderr,
-                 tty ? "\r%s step %d/%d (%s %d/%d): %d iterations, %d cut-backs, %.0f s, about %.0f s left   "
-                     : "%s step %d/%d (%s %d/%d): %d iterations, %d cut-backs, %.0f s, about %.0f s left\n",
-                 c.name.c_str(), s.step, planned, s.pick == 0 ? "transition" : "pick",
-                 s.pick == 0 ? s.step_in_stage : s.pick, s.pick == 0 ? s.stage_steps : c.card.picks(),
-                 s.iterations, s.cutbacks, elapsed, left);
+    std::string extra;
+    if (notable) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "; this step %.0f s", s.seconds);
+      extra = buf;
+      if (s.retried > 0) {
+        std::snprintf(buf, sizeof buf, ", retry %d", s.retried);
+        extra += buf;
+      }
+      if (s.stabilization_force > 0) {
+        std::snprintf(buf, sizeof buf, ", drag left %.1e N", s.stabilization_force);
+        extra += buf;
+      }
+    }
+    std::fprintf(
+        stderr,
+        tty ? "\r%s step %d/%d (%s %d/%d): %d iterations, %d cut-backs%s, %.0f s, about %.0f s left   "
+            : "%s step %d/%d (%s %d/%d): %d iterations, %d cut-backs%s, %.0f s, about %.0f s left\n",
+        c.name.c_str(), s.step, planned, s.pick == 0 ? "transition" : "pick",
+        s.pick == 0 ? s.step_in_stage : s.pick, s.pick == 0 ? s.stage_steps : c.card.picks(), s.iterations,
+        s.cutbacks, extra.c_str(), elapsed, left);
   };
   // Every checkpoint also refreshes the results so far, so a long run can be looked at while it goes.
   auto on_state = [&](const full::SimulationState& state) {
