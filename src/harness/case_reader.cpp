@@ -357,7 +357,7 @@ ShedSpec read_shed(const CaseTable& t) {
 
 /// board.holes: [[x, y], ...], 0 < x < yarn length.
 std::vector<BoardHole> read_holes(const CaseTable& board, double yarn_length) {
-  board.only_keys({"holes"});
+  board.only_keys({"holes", "line_sides"});
   const toml::array& holes = board.array("holes");
   if (holes.empty()) board.fail("holes", "at least one hole [x, y] is required");
   std::vector<BoardHole> out;
@@ -472,6 +472,18 @@ HarnessCase read_case_text(const std::string& text, const std::filesystem::path&
   c.yarn = read_yarn(yarn);
   check_eyelet_clearance(heddle, c.heddle, c.yarn.section.radius);
   c.holes = read_holes(root.table("board"), c.yarn.length);
+  {
+    const CaseTable board = root.table("board");
+    if (board.has("line_sides")) {
+      const std::string v = board.required_text("line_sides");
+      if (v == "column")
+        c.line_sides = HarnessCase::LineSides::column;
+      else if (v == "opposite")
+        c.line_sides = HarnessCase::LineSides::opposite;
+      else
+        board.fail("line_sides", "expected \"column\" or \"opposite\", got \"" + v + "\"");
+    }
+  }
   c.heddles = read_heddles(root, static_cast<int>(c.holes.size()));
   require_pitch(yarn, "column_pitch", c.heddles, &HeddleAssignment::column, "column");
   require_pitch(yarn, "layer_pitch_fabric", c.heddles, &HeddleAssignment::layer, "layer");

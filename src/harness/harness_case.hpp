@@ -96,6 +96,9 @@ struct HarnessCase {
   HeddleSpec heddle;
   YarnSpec yarn;
   std::vector<BoardHole> holes;
+  /// How the yarns of two heddles on one hole line start beside it (docs/case-format.md, [board]).
+  enum class LineSides { column, opposite };
+  LineSides line_sides = LineSides::column;
   std::vector<HeddleAssignment> heddles;  ///< heddle i (0-based; printed 1-based)
   ShedSpec shed;
   std::string loom_card_path;  ///< as written in the case, resolved against the case's folder

@@ -111,6 +111,49 @@ TEST_CASE("layout: layer_pitch_y shifts each layer's yarn ends, at both ends, by
   CHECK(shifted.yarns[0].fabric_nominal.y() != shifted.yarns[2].fabric_nominal.y());
 }
 
+TEST_CASE("layout: line_sides \"opposite\" starts two yarns of one hole line on either side of it",
+          "[harness][layout]") {
+  HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
+  // For each pair of heddles j, k on one hole line: the side (+1 / -1 along y) on which yarn j passes
+  // heddle k, and yarn k heddle j. Not wound round each other: yarn j on one side of yarn k at both
+  // heddles, i.e. the two sides opposite.
+  auto sides = [&](const HarnessLayout& h) {
+    std::map<std::pair<int, int>, double> side;  // (yarn, heddle) -> direction.y
+    for (const LayoutSide& s : h.sides)
+      side[{h.beams[s.yarn_beam].yarn, h.beams[s.part_beam].heddle}] = s.direction.y();
+    return side;
+  };
+  int pairs = 0;
+  for (auto mode : {HarnessCase::LineSides::column, HarnessCase::LineSides::opposite}) {
+    c.line_sides = mode;
+    const HarnessLayout h = build_layout(c);
+    auto side = sides(h);
+    for (int j = 0; j < c.heddle_count(); ++j)
+      for (int k = j + 1; k < c.heddle_count(); ++k) {
+        if (c.heddles[j].hole == c.heddles[k].hole ||
+            std::abs(c.holes[c.heddles[j].hole].y - c.holes[c.heddles[k].hole].y) > 1e-9)
+          continue;
+        if (c.heddles[j].column != c.heddles[k].column) continue;
+        REQUIRE(side.count({j, k}) == 1);
+        REQUIRE(side.count({k, j}) == 1);
+        INFO("heddles " << j + 1 << " and " << k + 1);
+        if (mode == HarnessCase::LineSides::column) {
+          CHECK(side[{j, k}] == side[{k, j}]);  // both on the column's side: wound round each other
+        } else {
+          CHECK(side[{j, k}] == -side[{k, j}]);
+          ++pairs;
+          // Each yarn still starts inside its own eyelet, beside the line.
+          for (int m : {j, k}) {
+            const double dy = h.yarns[m].fabric_start.y() - c.holes[c.heddles[m].hole].y;
+            CHECK(std::abs(dy) > c.yarn.section.radius + c.heddle.rod.radius);
+            CHECK(std::abs(dy) < 0.5 * c.heddle.eyelet_width - c.heddle.ring.radius - c.yarn.section.radius);
+          }
+        }
+      }
+  }
+  CHECK(pairs == 12);  // 4 + 3 + 4 + 3 + ... layers: two pairs in a 4-layer column, one in a 3-layer one
+}
+
 TEST_CASE("layout: a yarn that would start inside another heddle's eyelet is refused", "[harness][layout]") {
   HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
   c.yarn.layer_pitch_letoff = c.yarn.layer_pitch_fabric;  // layers close together at the heddles
