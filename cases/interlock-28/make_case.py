@@ -6,7 +6,8 @@ layers 1-3, ...). Board: one row of holes in depth x per layer, 10 mm apart, cen
 from the fabric end to the eyelets that the paper's angles give (seed section 6.1); in y, each column's
 heddles alternate between two hole lines 2.25 mm either side of the column's yarn y (10 mm pitch),
 so that no heddle top is at its yarn's y and layers 1 and 3 (2 and 4) of a column share a hole line:
-their yarns start out through each other's heddles (seed section 5.3.1).
+their yarns start out through each other's heddles (seed section 5.3.1), on either side of the line
+(board.line_sides = "opposite"), so that they are not wound round each other.
 """
 import pathlib
 
@@ -26,7 +27,15 @@ for column, layers in enumerate(LAYERS):
 
 here = pathlib.Path(__file__).parent
 text = (here / "case-head.toml").read_text()
-text += "\n[board]\n# [x, y] of each hole [m], written by make_case.py\nholes = [\n"
+text += (
+    "\n[board]\n"
+    "# Layers 1 and 3 (2 and 4) share a hole line; their yarns start on either side of it, the front\n"
+    "# heddle's (smaller x) on the column's side. With both on the column's side the two yarns are wound\n"
+    "# round each other, and where their heddles cross (pick 34 for column 4) they cannot pass:\n"
+    "# column 4 stopped there, and completes with these sides (docs/harness-model.md, fourteenth session).\n"
+    'line_sides = "opposite"\n'
+    "# [x, y] of each hole [m], written by make_case.py\nholes = [\n"
+)
 text += "".join(f"  [{x:.4f}, {y:.5f}],\n" for x, y in holes) + "]\n"
 for i, (column, layer, hole) in enumerate(heddles):
     text += f"\n[[heddles]]  # heddle {i + 1}: warp column {column + 1}, layer {layer + 1}\n"

@@ -53,9 +53,12 @@ TEST_CASE("layout: junctions join coincident points, the eyelet centre sits on i
   }
 }
 
-TEST_CASE("layout: a yarn that starts out through another heddle gets the side of its column",
-          "[harness][layout]") {
-  const HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
+TEST_CASE(
+    "layout: with line_sides \"column\" a yarn that starts out through another heddle gets the side of "
+    "its column",
+    "[harness][layout]") {
+  HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
+  c.line_sides = HarnessCase::LineSides::column;  // the case's own is "opposite" (the next test)
   const HarnessLayout h = build_layout(c);
   // Layers 1 and 3 of a column share a hole line: yarn 1 crosses heddle 3's upper rod, yarn 3
   // heddle 1's lower rod (the eyelets are a layer apart in height): one rod per pair of each.
