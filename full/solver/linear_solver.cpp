@@ -317,6 +317,17 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
 Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
   const auto t0 = Clock::now();
   Impl& s = *impl_;
+  // An unsymmetric solve that did not finish: factorize with UMFPACK and solve with it from now on.
+  auto solve_by_umfpack = [&]() -> Eigen::VectorXd {
+    ++lu_fallbacks;
+    solve_seconds += seconds_since(t0);
+    if (!factor(s.lu, *s.unsymmetric, s.lu_ready, s.lu_pattern, s.unsymmetric_pattern, *this)) {
+      s.active = Method::none;
+      return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    s.active = Method::lu;
+    return solve(b);
+  };
   Eigen::VectorXd y;
   switch (s.active) {
     case Method::llt:
@@ -352,14 +363,7 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
           });
       if (solve_krylov > kKrylovSwitch) s.slow_krylov_seen = true;
       if (converged && y.allFinite()) break;
-      ++lu_fallbacks;
-      solve_seconds += seconds_since(t0);
-      if (!factor(s.lu, *s.unsymmetric, s.lu_ready, s.lu_pattern, s.unsymmetric_pattern, *this)) {
-        s.active = Method::none;
-        return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
-      }
-      s.active = Method::lu;
-      return solve(b);
+      return solve_by_umfpack();
     }
     case Method::klu: {
       // A pivoting LU is backward stable; refinement on the true residual, while each step at least
@@ -371,16 +375,7 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
             return s.klu.solve(d);
           });
       if (ok && y.allFinite()) break;
-      // A kept row order can lose more than refinement recovers: factorize with UMFPACK, as the
-      // GMRES path does when it stalls.
-      ++lu_fallbacks;
-      solve_seconds += seconds_since(t0);
-      if (!factor(s.lu, *s.unsymmetric, s.lu_ready, s.lu_pattern, s.unsymmetric_pattern, *this)) {
-        s.active = Method::none;
-        return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
-      }
-      s.active = Method::lu;
-      return solve(b);
+      return solve_by_umfpack();  // as when GMRES stalls
     }
     case Method::lu:
       y = s.lu.solve(b);
