@@ -7,7 +7,7 @@ from the fabric end to the eyelets that the paper's angles give (seed section 6.
 heddles alternate between two hole lines 2.25 mm either side of the column's yarn y (10 mm pitch),
 so that no heddle top is at its yarn's y and layers 1 and 3 (2 and 4) of a column share a hole line:
 their yarns start out through each other's heddles (seed section 5.3.1), on either side of the line
-(board.line_sides = "opposite"), so that they are not wound round each other.
+(board.line_sides = "front_column"), so that they are not wound round each other.
 """
 import pathlib
 
@@ -30,10 +30,11 @@ text = (here / "case-head.toml").read_text()
 text += (
     "\n[board]\n"
     "# Layers 1 and 3 (2 and 4) share a hole line; their yarns start on either side of it, the front\n"
-    "# heddle's (smaller x) on the column's side. With both on the column's side the two yarns are wound\n"
-    "# round each other, and where their heddles cross (pick 34 for column 4) they cannot pass:\n"
-    "# column 4 stopped there, and completes with these sides (docs/harness-model.md, fourteenth session).\n"
-    'line_sides = "opposite"\n'
+    "# heddle's (smaller x) on the column's side. With both on the column's side (\"column\") the two\n"
+    "# yarns are wound round each other, and where their heddles cross (pick 34 for column 4) they\n"
+    "# cannot pass: column 4 stopped there, and completes with these sides (docs/harness-model.md,\n"
+    "# fourteenth session).\n"
+    'line_sides = "front_column"\n'
     "# [x, y] of each hole [m], written by make_case.py\nholes = [\n"
 )
 text += "".join(f"  [{x:.4f}, {y:.5f}],\n" for x, y in holes) + "]\n"

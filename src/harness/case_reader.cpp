@@ -478,10 +478,13 @@ HarnessCase read_case_text(const std::string& text, const std::filesystem::path&
       const std::string v = board.required_text("line_sides");
       if (v == "column")
         c.line_sides = HarnessCase::LineSides::column;
-      else if (v == "opposite")
-        c.line_sides = HarnessCase::LineSides::opposite;
+      else if (v == "front_column")
+        c.line_sides = HarnessCase::LineSides::front_column;
+      else if (v == "back_column")
+        c.line_sides = HarnessCase::LineSides::back_column;
       else
-        board.fail("line_sides", "expected \"column\" or \"opposite\", got \"" + v + "\"");
+        board.fail("line_sides",
+                   "expected \"column\", \"front_column\" or \"back_column\", got \"" + v + "\"");
     }
   }
   c.heddles = read_heddles(root, static_cast<int>(c.holes.size()));

@@ -97,7 +97,10 @@ struct HarnessCase {
   YarnSpec yarn;
   std::vector<BoardHole> holes;
   /// How the yarns of two heddles on one hole line start beside it (docs/case-format.md, [board]).
-  enum class LineSides { column, opposite };
+  /// column: both yarns on their column's side; front_column / back_column: the yarn of the heddle
+  /// nearer the fabric (front, smaller x) / of the other (back) on the column's side, the other yarn
+  /// on the far side.
+  enum class LineSides { column, front_column, back_column };
   LineSides line_sides = LineSides::column;
   std::vector<HeddleAssignment> heddles;  ///< heddle i (0-based; printed 1-based)
   ShedSpec shed;

@@ -268,22 +268,23 @@ HarnessLayout build_layout(const HarnessCase& c) {
               "widen the eyelet or move the holes");
     const double toward = column_y(c, c.heddles[k].column) - hole.y;
     double side = toward >= 0 ? 1 : -1;
-    if (c.line_sides == HarnessCase::LineSides::opposite) {
-      // Two heddles on one hole line: the yarn of the one nearer the fabric (smaller x) starts on
-      // the column's side, the other's on the far side. Each yarn then passes the other heddle on
-      // the side the other yarn is not on, so the two are not wound round each other: with both on
-      // the column's side, where both heddles must pass the other's yarn at once (one going up, one
-      // down), yarn A lies on one side of yarn B at A's heddle and on the other at B's, and their
-      // heights cannot swap in between (docs/harness-model.md, fourteenth session).
+    if (c.line_sides != HarnessCase::LineSides::column) {
+      // Two heddles on one hole line: one yarn starts on the column's side, the other on the far
+      // side. Each yarn then passes the other heddle on the side the other yarn is not on, so the
+      // two are not wound round each other. With both on the column's side, where both heddles
+      // must pass the other's yarn at once (one going up, one down), yarn A lies on one side of
+      // yarn B at A's heddle and on the other at B's, and their heights cannot swap in between
+      // (docs/harness-model.md, fourteenth session).
       std::vector<int> line;
       for (int j = 0; j < c.heddle_count(); ++j)
         if (std::abs(c.holes[c.heddles[j].hole].y - hole.y) < beside) line.push_back(j);
       if (line.size() > 2)
         throw InputError(c.file, 0, "board.line_sides",
-                         "\"opposite\" sides need at most two heddles per hole line; heddle " +
+                         "sides other than \"column\" need at most two heddles per hole line; heddle " +
                              std::to_string(c.heddle_number(k)) + "'s has " + std::to_string(line.size()));
       const int other = line[0] == k ? line[1] : line[0];
-      if (c.holes[c.heddles[other].hole].x < hole.x) side = -side;
+      const bool front = hole.x < c.holes[c.heddles[other].hole].x;
+      if (front != (c.line_sides == HarnessCase::LineSides::front_column)) side = -side;
     }
     yarn_y[k] = hole.y + side * beside;
   }

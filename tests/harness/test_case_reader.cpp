@@ -239,8 +239,10 @@ penetration_fraction = 0.1
 TEST_CASE("case reader: defaults of the optional fields", "[harness][case_reader]") {
   const HarnessCase c = read_case_text(kMinimal, "case.toml");
   CHECK(c.line_sides == HarnessCase::LineSides::column);
-  CHECK(read_case_text(with(kMinimal, "[board]", "line_sides = \"opposite\""), "case.toml").line_sides ==
-        HarnessCase::LineSides::opposite);
+  CHECK(read_case_text(with(kMinimal, "[board]", "line_sides = \"front_column\""), "case.toml").line_sides ==
+        HarnessCase::LineSides::front_column);
+  CHECK(read_case_text(with(kMinimal, "[board]", "line_sides = \"back_column\""), "case.toml").line_sides ==
+        HarnessCase::LineSides::back_column);
   CHECK(c.loom_card_path == "card.csv");  // a case file without a folder
   CHECK(c.heddle.cord.radius == 0.5e-3);
   CHECK(c.heddle.cord.material.young == 5e9);
@@ -370,7 +372,8 @@ TEST_CASE("case reader: out-of-range values", "[harness][case_reader]") {
       {"[yarn]", "element_size_near = -1e-3", "yarn.element_size_near", ">= 0"},
       {"[yarn]", "letoff_drop = nan", "yarn.letoff_drop", "must be finite"},
       {"[yarn]", "layer_pitch_y = inf", "yarn.layer_pitch_y", "must be finite"},
-      {"[board]", "line_sides = \"left\"", "board.line_sides", "expected \"column\" or \"opposite\""},
+      {"[board]", "line_sides = \"left\"", "board.line_sides",
+       "expected \"column\", \"front_column\" or \"back_column\""},
       {"[shed]", "friction = -0.1", "shed.friction", "must be >= 0"},
       {"[shed]", "penetration_fraction = 1", "shed.penetration_fraction", "must be in (0, 1), got 1"},
       {"[shed]", "penetration_fraction = 0", "shed.penetration_fraction", "(0, 1)"},

@@ -58,7 +58,7 @@ TEST_CASE(
     "its column",
     "[harness][layout]") {
   HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
-  c.line_sides = HarnessCase::LineSides::column;  // the case's own is "opposite" (the next test)
+  c.line_sides = HarnessCase::LineSides::column;  // not the case's own (the next test)
   const HarnessLayout h = build_layout(c);
   // Layers 1 and 3 of a column share a hole line: yarn 1 crosses heddle 3's upper rod, yarn 3
   // heddle 1's lower rod (the eyelets are a layer apart in height): one rod per pair of each.
@@ -114,8 +114,9 @@ TEST_CASE("layout: layer_pitch_y shifts each layer's yarn ends, at both ends, by
   CHECK(shifted.yarns[0].fabric_nominal.y() != shifted.yarns[2].fabric_nominal.y());
 }
 
-TEST_CASE("layout: line_sides \"opposite\" starts two yarns of one hole line on either side of it",
-          "[harness][layout]") {
+TEST_CASE(
+    "layout: line_sides front_column and back_column start two yarns of one hole line on either side of it",
+    "[harness][layout]") {
   HarnessCase c = read_case(kCases / "interlock-28" / "case.toml");
   // For each pair of heddles j, k on one hole line: the side (+1 / -1 along y) on which yarn j passes
   // heddle k, and yarn k heddle j. Not wound round each other: yarn j on one side of yarn k at both
@@ -127,7 +128,8 @@ TEST_CASE("layout: line_sides \"opposite\" starts two yarns of one hole line on 
     return side;
   };
   int pairs = 0;
-  for (auto mode : {HarnessCase::LineSides::column, HarnessCase::LineSides::opposite}) {
+  for (auto mode : {HarnessCase::LineSides::column, HarnessCase::LineSides::front_column,
+                    HarnessCase::LineSides::back_column}) {
     c.line_sides = mode;
     const HarnessLayout h = build_layout(c);
     auto side = sides(h);
@@ -145,16 +147,22 @@ TEST_CASE("layout: line_sides \"opposite\" starts two yarns of one hole line on 
         } else {
           CHECK(side[{j, k}] == -side[{k, j}]);
           ++pairs;
-          // Each yarn still starts inside its own eyelet, beside the line.
+          // Each yarn still starts inside its own eyelet, beside the line; the front heddle's
+          // (smaller x) on the column's side with front_column, the back one's with back_column.
           for (int m : {j, k}) {
-            const double dy = h.yarns[m].fabric_start.y() - c.holes[c.heddles[m].hole].y;
+            const double line = c.holes[c.heddles[m].hole].y;
+            const double dy = h.yarns[m].fabric_start.y() - line;
             CHECK(std::abs(dy) > c.yarn.section.radius + c.heddle.rod.radius);
             CHECK(std::abs(dy) < 0.5 * c.heddle.eyelet_width - c.heddle.ring.radius - c.yarn.section.radius);
+            const int n = m == j ? k : j;
+            const bool front = c.holes[c.heddles[m].hole].x < c.holes[c.heddles[n].hole].x;
+            const bool column_side = dy * (column_y(c, c.heddles[m].column) - line) > 0;
+            CHECK(column_side == (front == (mode == HarnessCase::LineSides::front_column)));
           }
         }
       }
   }
-  CHECK(pairs == 12);  // 4 + 3 + 4 + 3 + ... layers: two pairs in a 4-layer column, one in a 3-layer one
+  CHECK(pairs == 2 * 12);  // two modes; two pairs in each 4-layer column, one in each 3-layer one
 }
 
 TEST_CASE("layout: a yarn that would start inside another heddle's eyelet is refused", "[harness][layout]") {
