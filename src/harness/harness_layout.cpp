@@ -256,10 +256,10 @@ HarnessLayout build_layout(const HarnessCase& c) {
   for (int k = 0; k < c.heddle_count(); ++k) {
     const BoardHole& hole = c.holes[c.heddles[k].hole];
     yarn_y[k] = hole.y;
-    bool shared = false;
+    std::vector<int> line;  // the heddles on this hole line, k among them
     for (int j = 0; j < c.heddle_count(); ++j)
-      shared = shared || (j != k && std::abs(c.holes[c.heddles[j].hole].y - hole.y) < beside);
-    if (!shared) continue;
+      if (std::abs(c.holes[c.heddles[j].hole].y - hole.y) < beside) line.push_back(j);
+    if (line.size() < 2) continue;
     if (beside > b - hs.ring.radius - c.yarn.section.radius)
       throw InputError(
           c.file, 0, "heddle.eyelet_width",
@@ -275,9 +275,6 @@ HarnessLayout build_layout(const HarnessCase& c) {
       // must pass the other's yarn at once (one going up, one down), yarn A lies on one side of
       // yarn B at A's heddle and on the other at B's, and their heights cannot swap in between
       // (docs/harness-model.md, fourteenth session).
-      std::vector<int> line;
-      for (int j = 0; j < c.heddle_count(); ++j)
-        if (std::abs(c.holes[c.heddles[j].hole].y - hole.y) < beside) line.push_back(j);
       if (line.size() > 2)
         throw InputError(c.file, 0, "board.line_sides",
                          "sides other than \"column\" need at most two heddles per hole line; heddle " +
