@@ -79,17 +79,106 @@ AxisPoint axis_at(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x
   return a;
 }
 
+// Nearest point of the segment [a, b] to q: its parameter t in [0, 1] and squared distance d2.
+inline void nearest_on_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& q,
+                               double& t, double& d2) {
+  t = std::clamp((q - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+  d2 = (a + t * (b - a) - q).squaredNorm();
+}
+
+// The node-to-node polyline of beam nodes [k0, k1] under a tree of axis-aligned boxes, for the
+// nearest segment to many points (the samples of a contact zone: a yarn's zone along another
+// yarn of its column spans hundreds of nodes, and a scan of all of them per sample was a tenth of
+// a whole run, docs/benchmarks.md). nearest() gives exactly what the scan gives: the lowest-numbered
+// segment of the smallest distance, and its point on it. Boxes bound a segment's two nodes, so a
+// box's distance to q is a lower bound for its segments'; a subtree is skipped only when that bound
+// exceeds the best distance so far by more than round-off.
+class PolylineBoxes {
+ public:
+  PolylineBoxes(const Beam& beam, const Eigen::VectorXd& x, int k0, int k1)
+      : beam_(beam), x_(x), k0_(k0), k1_(k1) {
+    if (k1 > k0) {
+      boxes_.resize(4 * static_cast<std::size_t>(k1 - k0));
+      build(0, k0, k1);
+    }
+  }
+  int first() const { return k0_; }
+  int last() const { return k1_; }
+
+  // Chain parameter k + t of the nearest point (k0 when the polyline has no segment).
+  double nearest(const Eigen::Vector3d& q) const {
+    Best best{k0_, 0.0, std::numeric_limits<double>::infinity()};
+    if (k1_ > k0_) search(0, k0_, k1_, q, best);
+    return best.k + best.t;
+  }
+
+ private:
+  struct Box {
+    Eigen::Vector3d lo, hi;
+  };
+  struct Best {
+    int k;
+    double t, d2;
+  };
+  Eigen::Vector3d node(int k) const { return x_.segment<3>(9 * beam_.nodes[k]); }
+
+  void build(std::size_t i, int lo, int hi) {
+    Box& b = boxes_[i];
+    if (hi - lo == 1) {
+      const Eigen::Vector3d a = node(lo), c = node(hi);
+      b.lo = a.cwiseMin(c), b.hi = a.cwiseMax(c);
+      return;
+    }
+    const int mid = lo + (hi - lo) / 2;
+    build(2 * i + 1, lo, mid), build(2 * i + 2, mid, hi);
+    b.lo = boxes_[2 * i + 1].lo.cwiseMin(boxes_[2 * i + 2].lo);
+    b.hi = boxes_[2 * i + 1].hi.cwiseMax(boxes_[2 * i + 2].hi);
+  }
+  static double lower_bound(const Box& b, const Eigen::Vector3d& q) {
+    return (b.lo - q).cwiseMax(q - b.hi).cwiseMax(0.0).squaredNorm();
+  }
+  void search(std::size_t i, int lo, int hi, const Eigen::Vector3d& q, Best& best) const {
+    if (hi - lo == 1) {
+      double t, d2;
+      nearest_on_segment(node(lo), node(hi), q, t, d2);
+      if (d2 < best.d2 || (d2 == best.d2 && lo < best.k)) best = {lo, t, d2};
+      return;
+    }
+    const int mid = lo + (hi - lo) / 2;
+    const std::size_t l = 2 * i + 1, r = 2 * i + 2;
+    const double dl = lower_bound(boxes_[l], q), dr = lower_bound(boxes_[r], q);
+    auto visit = [&](std::size_t c, double d, int a, int b) {
+      if (d <= best.d2 * (1 + 1e-9) + 1e-300) search(c, a, b, q, best);
+    };
+    if (dl <= dr) {  // the nearer box first: the best distance shrinks sooner
+      visit(l, dl, lo, mid), visit(r, dr, mid, hi);
+    } else {
+      visit(r, dr, mid, hi), visit(l, dl, lo, mid);
+    }
+  }
+
+  const Beam& beam_;
+  const Eigen::VectorXd& x_;
+  int k0_, k1_;
+  std::vector<Box> boxes_;
+};
+
 // Closest point of beam b's axis to q over the chain parameters [p0, p1]: the polyline gives the
-// starting element, then Newton on each candidate element's quadratic axis with exact derivatives
-// (r_ξ, r_ξξ), ξ clamped to the element and to [p0, p1].
+// starting element (through `boxes` when they cover the same nodes), then Newton on each candidate
+// element's quadratic axis with exact derivatives (r_ξ, r_ξξ), ξ clamped to the element and to
+// [p0, p1].
 double project(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, const Eigen::Vector3d& q,
-               double p0, double p1) {
+               double p0, double p1, const PolylineBoxes* boxes = nullptr) {
   double best = p0, best_d = std::numeric_limits<double>::infinity();
-  for (int k = static_cast<int>(std::floor(p0)); k < static_cast<int>(std::ceil(p1)); ++k) {
-    const Eigen::Vector3d a = x.segment<3>(9 * beam.nodes[k]), b = x.segment<3>(9 * beam.nodes[k + 1]);
-    const double t = std::clamp((q - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-    const double d = (a + t * (b - a) - q).squaredNorm();
-    if (d < best_d) best_d = d, best = k + t;
+  const int k0 = static_cast<int>(std::floor(p0)), k1 = static_cast<int>(std::ceil(p1));
+  if (boxes && boxes->first() == k0 && boxes->last() == k1 && k1 > k0) {
+    best = boxes->nearest(q);
+  } else {
+    for (int k = k0; k < k1; ++k) {
+      double t, d;
+      nearest_on_segment(x.segment<3>(9 * beam.nodes[k]), x.segment<3>(9 * beam.nodes[k + 1]), q, t, d);
+      if (d < best_d) best_d = d, best = k + t;
+    }
   }
   const int n_el = static_cast<int>(beam.elements.size());
   const int e0 = std::clamp(static_cast<int>(std::floor(best / 2)) - 1, 0, n_el - 1);
@@ -224,26 +313,43 @@ std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
     if (s.beam > t.beam) std::swap(s, t);
     keys.push_back({s.beam, t.beam, s.index, t.index, k});
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
+  auto before = [](const Key& p, const Key& q) {
     return std::tie(p.ba, p.bb, p.ia, p.ib) < std::tie(q.ba, q.bb, q.ia, q.ib);
-  });
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    for (std::size_t j = i + 1; j < keys.size(); ++j) {
-      if (keys[j].ba != keys[i].ba || keys[j].bb != keys[i].bb || keys[j].ia > keys[i].ia + 1) break;
-      if (std::abs(keys[j].ib - keys[i].ib) <= 1) parent[find(keys[j].k)] = find(keys[i].k);
-    }
-  std::map<int, Zone> zones;
+  };
+  std::sort(keys.begin(), keys.end(), before);
+  // Each key is joined with the later keys of its beam pair at (ia, ib + 1) and (ia + 1, ib − 1 to
+  // ib + 1), in sorted order, found by search: along two parallel yarns an index ia has dozens of
+  // candidates ib, and a scan of all of them was a tenth of a run (docs/benchmarks.md).
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const Key& ki = keys[i];
+    auto join = [&](std::size_t j) { parent[find(keys[j].k)] = find(ki.k); };
+    auto same_row = [&](std::size_t j, int ia) {
+      return j < keys.size() && keys[j].ba == ki.ba && keys[j].bb == ki.bb && keys[j].ia == ia;
+    };
+    if (same_row(i + 1, ki.ia) && keys[i + 1].ib == ki.ib + 1) join(i + 1);
+    const Key first{ki.ba, ki.bb, ki.ia + 1, ki.ib - 1, 0};
+    for (auto j = static_cast<std::size_t>(std::lower_bound(keys.begin() + i + 1, keys.end(), first, before) -
+                                           keys.begin());
+         same_row(j, ki.ia + 1) && keys[j].ib <= ki.ib + 1; ++j)
+      join(j);
+  }
+  // One zone per root, in the order of the roots' pair indices.
+  std::vector<int> zone_of(pairs.size(), -1);
+  std::vector<std::pair<int, Zone>> zones;  // (root, zone)
   for (const Key& k : keys) {
     const int root = find(k.k);
-    auto [it, fresh] = zones.try_emplace(root, Zone{k.ba, k.bb, k.ia, k.ia + 1, k.ib, k.ib + 1});
-    if (!fresh) {
-      Zone& z = it->second;
-      z.a0 = std::min(z.a0, k.ia), z.a1 = std::max(z.a1, k.ia + 1);
-      z.b0 = std::min(z.b0, k.ib), z.b1 = std::max(z.b1, k.ib + 1);
+    if (zone_of[root] < 0) {
+      zone_of[root] = static_cast<int>(zones.size());
+      zones.push_back({root, Zone{k.ba, k.bb, k.ia, k.ia + 1, k.ib, k.ib + 1}});
+      continue;
     }
+    Zone& z = zones[zone_of[root]].second;
+    z.a0 = std::min(z.a0, k.ia), z.a1 = std::max(z.a1, k.ia + 1);
+    z.b0 = std::min(z.b0, k.ib), z.b1 = std::max(z.b1, k.ib + 1);
   }
+  std::sort(zones.begin(), zones.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
   std::vector<Zone> out;
-  for (auto& [root, z] : zones)
+  for (const auto& [root, z] : zones)
     out.push_back(z);
   return out;
 }
@@ -321,6 +427,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     const double reach = Ra + Rb + margin;
     // B's interval grows by one node each side so projections are not clipped at the zone's edge.
     const double q0 = std::max(0, z.b0 - 1), q1 = std::min(static_cast<int>(B.nodes.size()) - 1, z.b1 + 1);
+    const PolylineBoxes b_boxes(B, x, static_cast<int>(q0), static_cast<int>(q1));
     const int per_node = per_node_of(z.beam_a);
     const int first_sample = z.a0 * per_node, last_sample = z.a1 * per_node;
     const int samples = last_sample - first_sample + 1;
@@ -397,7 +504,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
         for (const double probe : {closest.pa - dp_half, closest.pa + dp_half}) {
           if (probe < 0 || probe > last_node) continue;  // the beam ends within the V
           const Eigen::Vector3d ra = axis_at(model, A, x, probe).r;
-          const double d = (axis_at(model, B, x, project(model, B, x, ra, q0, q1)).r - ra).norm();
+          const double d = (axis_at(model, B, x, project(model, B, x, ra, q0, q1, &b_boxes)).r - ra).norm();
           if (d <= closest.dist + r_min) crossing = false;
         }
       }
@@ -485,7 +592,7 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     std::vector<double> pb(samples), dist(samples);
     for (int i = 0; i < samples; ++i) {
       ra[i] = axis_at(model, A, x, double(first_sample + i) / per_node).r;
-      pb[i] = project(model, B, x, ra[i], q0, q1);
+      pb[i] = project(model, B, x, ra[i], q0, q1, &b_boxes);
       dist[i] = (axis_at(model, B, x, pb[i]).r - ra[i]).norm();
     }
     std::vector<Sample> run;
