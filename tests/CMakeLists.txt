@@ -94,12 +94,16 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME "results: ParaView series parses as XML, counts and arrays as the case says"
            COMMAND ${Python3_EXECUTABLE} ${results_src}/check_vtu_series.py ${tiny}
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/case.toml 3)
+  add_test(NAME "results: steps.csv agrees with efforts.csv, summary.json and the case"
+           COMMAND ${Python3_EXECUTABLE} ${results_src}/check_steps_csv.py ${tiny}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-pair/case.toml)
   add_test(NAME "results: ParaView series reads in VTK"
            COMMAND ${HEDDLE_SYSTEM_PYTHON} ${results_src}/check_vtu_vtk.py ${tiny})
   add_test(NAME "results: report of the tiny run renders in Chromium"
            COMMAND ${Python3_EXECUTABLE} ${results_src}/check_report_chromium.py ${tiny}/report.html
                    ${results_src}/tiny-pair-expected.json)
   set_tests_properties("results: ParaView series parses as XML, counts and arrays as the case says"
+                       "results: steps.csv agrees with efforts.csv, summary.json and the case"
                        "results: ParaView series reads in VTK" "results: report of the tiny run renders in Chromium"
                        PROPERTIES FIXTURES_REQUIRED results_tiny SKIP_RETURN_CODE 77)
   add_test(NAME "results: synthetic 28-heddle run" COMMAND ${Python3_EXECUTABLE} ${results_src}/make_synthetic_run.py

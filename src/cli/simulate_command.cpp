@@ -129,10 +129,12 @@ class NewtonTrace {
   int solve_ = 0;
 };
 
-/// efforts.csv, summary.json and report.html (the page from the same data as `heddle report DIR`;
+/// efforts.csv, steps.csv, summary.json and report.html (the page from the same data as `heddle report DIR`;
 /// none without a step), each atomically.
-void write_results(const std::filesystem::path& out, const std::string& efforts, const json& summary) {
+void write_results(const std::filesystem::path& out, const std::string& efforts, const std::string& steps,
+                   const json& summary) {
   write_file_atomically(out / "efforts.csv", efforts);
+  write_file_atomically(out / "steps.csv", steps);
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   if (efforts.find('\n') + 1 == efforts.size()) return;  // the header alone
   write_file_atomically(out / "report.html",
@@ -158,6 +160,21 @@ std::string efforts_csv(const HarnessCase& c, const std::vector<full::StepRecord
     for (std::size_t k = 0; k < s.force.size(); ++k)
       out << s.step << ',' << s.pick << ',' << c.heddle_number(static_cast<int>(k)) << ',' << s.target[k]
           << ',' << s.z_top[k] << ',' << s.force[k] << '\n';
+  return out.str();
+}
+
+/// One row per step: what the solver needed for it (docs/results.md). For a run split by warp
+/// column the counts are summed over the columns, retried is the largest retry of any column, and
+/// seconds is the wall time from the step before to this one.
+std::string steps_csv(const std::vector<full::StepRecord>& steps) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "step,pick,step_in_pick,iterations,cutbacks,retried,relaxed,contacts,stabilization_force_N,"
+         "seconds\n";
+  for (const full::StepRecord& s : steps)
+    out << s.step << ',' << s.pick << ',' << s.step_in_stage << ',' << s.iterations << ',' << s.cutbacks
+        << ',' << s.retried << ',' << s.relaxed << ',' << s.contacts << ',' << s.stabilization_force << ','
+        << s.seconds << '\n';
   return out.str();
 }
 
@@ -473,7 +490,7 @@ int run_simulate(const SimulateOptions& opt) {
     write_file_atomically(out / kCheckpointName, full::encode_checkpoint(now));
     full::RunReport partial = state.report;
     partial.failure = "running: checkpoint after step " + std::to_string(state.step_counter);
-    write_results(out, efforts_csv(c, steps),
+    write_results(out, efforts_csv(c, steps), steps_csv(steps),
                   summary_json(c, isolated, steps, partial, settings.blocked_tolerance));
   };
   if (split && !o.quiet && !ck)
@@ -484,7 +501,7 @@ int run_simulate(const SimulateOptions& opt) {
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   if (unsaved) append_to_series(series, unsaved_step, unsaved_step, *unsaved);
   const auto tr = SteadyClock::now();
-  write_results(out, efforts_csv(c, steps),
+  write_results(out, efforts_csv(c, steps), steps_csv(steps),
                 summary_json(c, isolated, steps, rep, settings.blocked_tolerance));
   if (!o.quiet && !steps.empty())
     std::fprintf(stderr, "report: %s (%.2f s)\n", (out / "report.html").c_str(), seconds_since(tr));
@@ -513,9 +530,10 @@ void add_simulate_command(CLI::App& app, int* status) {
       app.add_subcommand("simulate", "Full reference simulation of a harness case: heddle efforts per step");
   auto o = std::make_shared<SimulateOptions>();
   sim->add_option("case", o->case_file, "case file (TOML, docs/case-format.md); not needed with --resume");
-  sim->add_option("--out,-o", o->out_dir,
-                  "output folder (efforts.csv, summary.json, report.html, shed.pvd, checkpoint.bin; "
-                  "docs/results.md)");
+  sim->add_option(
+      "--out,-o", o->out_dir,
+      "output folder (efforts.csv, steps.csv, summary.json, report.html, shed.pvd, checkpoint.bin; "
+      "docs/results.md)");
   sim->add_option("--loom-card", o->loom_card,
                   "loom card replacing the case's own (CSV, the paper's table, or WIF)");
   sim->add_option("--first-pick", o->first_pick, "first pick to run (1-based)")->check(CLI::PositiveNumber);
