@@ -110,7 +110,8 @@ results::PolylineMesh harness_mesh(const SplitHarnessSimulation& sim, int step, 
   results::PolylineMesh all;
   int beams = 0;
   for (int k = 0; k < sim.parts(); ++k) {
-    results::PolylineMesh m = harness_mesh(sim.part(k), sim.layout(k), step, pick);
+    const results::PolylineMesh* kept = sim.reported_mesh(k);
+    results::PolylineMesh m = kept ? *kept : harness_mesh(sim.part(k), sim.layout(k), step, pick);
     const int offset = static_cast<int>(all.points.size());
     for (results::DataArray& a : m.cell_data)
       for (double& v : a.values)

@@ -1,15 +1,19 @@
 #include "full/harness/split_simulation.hpp"
 
 #include <algorithm>
-#include <barrier>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
 #include <exception>
+#include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "full/contact/broad_phase.hpp"
+#include "full/harness/harness_vtu.hpp"
 
 namespace heddle::full {
 
@@ -127,6 +131,7 @@ void SplitHarnessSimulation::resume_from(const SimulationState& state) {
   for (std::size_t k = 0; k < parts_.size(); ++k)
     parts_[k]->sim->resume_from(state.parts[k]);
   resumed_seconds_ = state.report.seconds;
+  resumed_step_ = state.step_counter;
   min_clearance_ = state.report.column_clearance >= 0 ? state.report.column_clearance : kClearanceWithin;
 }
 
@@ -135,107 +140,152 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
   const auto t0 = SteadyClock::now();
   const int n = parts();
   const int nh = case_.heddle_count();
-  std::vector<StepRecord> records(n);
-  std::vector<SimulationState> states(n);
+  // What a part hands over at each recorded step, kept until every part has that step.
+  struct Snapshot {
+    StepRecord record;
+    Eigen::VectorXd x;                     // for the clearance check
+    std::optional<SimulationState> state;  // at the steps that are states (state_every)
+    std::optional<results::PolylineMesh> mesh;
+  };
+  std::vector<std::deque<Snapshot>> queues(n);
+  std::vector<StepRecord> last_record(n);  // a part's record, from its on_step to its on_state
+  std::vector<int> last_pushed(n, resumed_step_);
   std::vector<RunReport> reports(n);
   std::vector<std::exception_ptr> errors(n);
   std::string check_failure;
   std::exception_ptr callback_error;
-  bool stopping = false;  // a part failed, the clearance check stopped the run, or a callback threw
-  std::mutex failing;     // guards `stopping` between the barrier's completion and ending threads
-  auto stop_all = [&] {
+  // All guarded by `mutex`. halted: the clearance check or a callback stopped the run, or a part
+  // threw; nothing more is merged. stop_at: a part failed after this step; the others run up to
+  // it (as far as it got) and stop there.
+  std::mutex mutex;
+  std::condition_variable merged_cv;
+  bool halted = false;
+  int stop_at = std::numeric_limits<int>::max();
+  int merged_step = resumed_step_;
+  auto halt = [&] {
+    halted = true;
     for (auto& p : parts_)
       p->sim->request_stop();
+    merged_cv.notify_all();
   };
   auto last_merge = SteadyClock::now();
-  int merged_step = -1;
+  if (keep_meshes_) merged_meshes_.assign(n, {});
 
-  // Runs on one thread once every part still running has recorded the same step.
-  auto merge = [&]() noexcept {
-    std::lock_guard<std::mutex> lock(failing);
-    // A thread that ends (its last step done, or failed) drops out of the barrier, which counts as
-    // arriving: a phase can then complete with no new step, and is skipped.
-    if (stopping || records.front().step <= merged_step) return;
-    for (const StepRecord& r : records)
-      if (r.step != records.front().step) return;
-    merged_step = records.front().step;
-    try {
-      StepRecord m;
-      const StepRecord& r0 = records.front();
-      m.step = r0.step, m.pick = r0.pick, m.step_in_stage = r0.step_in_stage, m.stage_steps = r0.stage_steps;
-      m.target.assign(nh, 0), m.z_top.assign(nh, 0), m.force.assign(nh, 0), m.eyelet_error.assign(nh, 0);
-      m.yarn_margin.assign(nh, 0);
-      for (int k = 0; k < n; ++k) {
-        const StepRecord& r = records[k];
-        for (std::size_t i = 0; i < parts_[k]->heddles.size(); ++i) {
-          const int g = parts_[k]->heddles[i];
-          m.target[g] = r.target[i], m.z_top[g] = r.z_top[i], m.force[g] = r.force[i];
-          m.eyelet_error[g] = r.eyelet_error[i], m.yarn_margin[g] = r.yarn_margin[i];
+  // With `mutex` held: merges every step that all parts have.
+  auto merge_ready = [&] {
+    while (!halted) {
+      for (const auto& q : queues)
+        if (q.empty()) return;
+      const int step = queues.front().front().record.step;
+      if (step > stop_at) return;
+      std::vector<Snapshot> snaps;
+      for (auto& q : queues) {
+        if (q.front().record.step != step)
+          throw std::logic_error("split run: parts recorded different steps");
+        snaps.push_back(std::move(q.front()));
+        q.pop_front();
+      }
+      merged_step = step;
+      merged_cv.notify_all();
+      try {
+        StepRecord m;
+        const StepRecord& r0 = snaps.front().record;
+        m.step = r0.step, m.pick = r0.pick, m.step_in_stage = r0.step_in_stage,
+        m.stage_steps = r0.stage_steps;
+        m.target.assign(nh, 0), m.z_top.assign(nh, 0), m.force.assign(nh, 0), m.eyelet_error.assign(nh, 0);
+        m.yarn_margin.assign(nh, 0);
+        for (int k = 0; k < n; ++k) {
+          const StepRecord& r = snaps[k].record;
+          for (std::size_t i = 0; i < parts_[k]->heddles.size(); ++i) {
+            const int g = parts_[k]->heddles[i];
+            m.target[g] = r.target[i], m.z_top[g] = r.z_top[i], m.force[g] = r.force[i];
+            m.eyelet_error[g] = r.eyelet_error[i], m.yarn_margin[g] = r.yarn_margin[i];
+          }
+          m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
+          m.relaxed += r.relaxed, m.retried = std::max(m.retried, r.retried);
+          m.stabilization_force = std::max(m.stabilization_force, r.stabilization_force);
         }
-        m.iterations += r.iterations, m.cutbacks += r.cutbacks, m.contacts += r.contacts;
-        m.relaxed += r.relaxed, m.retried = std::max(m.retried, r.retried);
-        m.stabilization_force = std::max(m.stabilization_force, r.stabilization_force);
-      }
-      m.seconds = seconds_since(last_merge);
-      last_merge = SteadyClock::now();
+        m.seconds = seconds_since(last_merge);
+        last_merge = SteadyClock::now();
 
-      std::vector<const BeamModel*> models;
-      std::vector<const Eigen::VectorXd*> xs;
-      for (const auto& p : parts_)
-        models.push_back(&p->sim->model()), xs.push_back(&p->sim->state());
-      const PartClearance gap = part_clearance(models, xs, kClearanceWithin);
-      min_clearance_ = std::min(min_clearance_, gap.distance);
-      if (gap.distance <= 0) {
-        std::ostringstream msg;
-        msg << "step " << m.step << ": " << gap.beam_a << " and " << gap.beam_b
-            << " of different warp columns touch (surface distance " << gap.distance * 1e3 << " mm at x "
-            << gap.point.x() * 1e3 << ", y " << gap.point.y() * 1e3 << ", z " << gap.point.z() * 1e3
-            << " mm): the columns are no longer independent; run the whole model (--no-split)";
-        check_failure = msg.str();
-        stopping = true;
-        stop_all();
-        return;
+        std::vector<const BeamModel*> models;
+        std::vector<const Eigen::VectorXd*> xs;
+        for (int k = 0; k < n; ++k)
+          models.push_back(&parts_[k]->sim->model()), xs.push_back(&snaps[k].x);
+        const PartClearance gap = part_clearance(models, xs, kClearanceWithin);
+        min_clearance_ = std::min(min_clearance_, gap.distance);
+        if (gap.distance <= 0) {
+          std::ostringstream msg;
+          msg << "step " << m.step << ": " << gap.beam_a << " and " << gap.beam_b
+              << " of different warp columns touch (surface distance " << gap.distance * 1e3 << " mm at x "
+              << gap.point.x() * 1e3 << ", y " << gap.point.y() * 1e3 << ", z " << gap.point.z() * 1e3
+              << " mm): the columns are no longer independent; run the whole model (--no-split)";
+          check_failure = msg.str();
+          halt();
+          return;
+        }
+        if (keep_meshes_)
+          for (int k = 0; k < n; ++k)
+            merged_meshes_[k] = std::move(*snaps[k].mesh);
+        if (on_step) on_step(m);
+        if (on_state && state_every > 0 && m.step % state_every == 0) {
+          SimulationState st;
+          const SimulationState& s0 = *snaps.front().state;
+          st.stage = s0.stage, st.step_in_stage = s0.step_in_stage, st.step_counter = s0.step_counter;
+          for (const Snapshot& sn : snaps)
+            add_counters(st.report, sn.state->report), st.parts.push_back(std::move(*sn.state));
+          st.report.seconds = resumed_seconds_ + seconds_since(t0);
+          st.report.column_clearance = min_clearance_;
+          on_state(st);
+        }
+      } catch (...) {
+        callback_error = std::current_exception();
+        halt();
       }
-      if (on_step) on_step(m);
-      if (on_state && state_every > 0 && m.step % state_every == 0) {
-        SimulationState s;
-        s.stage = states.front().stage, s.step_in_stage = states.front().step_in_stage;
-        s.step_counter = states.front().step_counter;
-        for (const SimulationState& p : states)
-          add_counters(s.report, p.report);
-        s.report.seconds = resumed_seconds_ + seconds_since(t0);
-        s.report.column_clearance = min_clearance_;
-        s.parts = states;
-        on_state(s);
-      }
-    } catch (...) {
-      callback_error = std::current_exception();
-      stopping = true;
-      stop_all();
     }
   };
-  std::barrier sync(n, merge);
 
   std::vector<std::thread> threads;
   for (int k = 0; k < n; ++k)
     threads.emplace_back([&, k] {
+      Part& part = *parts_[k];
       try {
-        reports[k] = parts_[k]->sim->run([&](const StepRecord& r) { records[k] = r; },
-                                         [&](const SimulationState& s) {
-                                           states[k] = s;
-                                           sync.arrive_and_wait();
-                                         },
-                                         1);
+        reports[k] = part.sim->run(
+            [&](const StepRecord& r) { last_record[k] = r; },
+            [&](const SimulationState& s) {
+              Snapshot snap{.record = std::move(last_record[k]), .x = s.x, .state = {}, .mesh = {}};
+              if (state_every > 0 && s.step_counter % state_every == 0) snap.state = s;
+              if (keep_meshes_)  // built here, in this part's thread, from its state
+                snap.mesh = harness_mesh(*part.sim, part.layout, s.step_counter, snap.record.pick);
+              std::unique_lock lock(mutex);
+              merged_cv.wait(lock, [&] {
+                return halted || s.step_counter > stop_at || s.step_counter - merged_step <= kLeadSteps;
+              });
+              if (halted || s.step_counter > stop_at) {
+                part.sim->request_stop();
+                return;
+              }
+              queues[k].push_back(std::move(snap));
+              last_pushed[k] = s.step_counter;
+              if (s.step_counter >= stop_at) part.sim->request_stop();
+              merge_ready();
+            },
+            1);
       } catch (...) {
         errors[k] = std::current_exception();
         reports[k].completed = false;
+        std::lock_guard lock(mutex);
+        halt();
+        return;
       }
-      if (!reports[k].completed) {
-        std::lock_guard<std::mutex> lock(failing);
-        stopping = true;
-        stop_all();
-      }
-      sync.arrive_and_drop();
+      if (reports[k].completed || reports[k].failure == "stopped") return;
+      // This part failed after its last recorded step: the others go on to it, then stop.
+      std::lock_guard lock(mutex);
+      stop_at = std::min(stop_at, last_pushed[k]);
+      for (int j = 0; j < n; ++j)
+        if (last_pushed[j] >= stop_at) parts_[j]->sim->request_stop();
+      merged_cv.notify_all();
+      merge_ready();
     });
   for (std::thread& t : threads)
     t.join();
@@ -246,11 +296,16 @@ RunReport SplitHarnessSimulation::run(const StepCallback& on_step, const StateCa
   RunReport rep;
   rep.completed = check_failure.empty();
   rep.failure = check_failure;
+  // The part that failed first (at the earliest step) says why; the others only stopped because of it.
+  int first_failed = -1;
+  for (int k = 0; k < n; ++k)
+    if (!reports[k].completed && reports[k].failure != "stopped" &&
+        (first_failed < 0 || last_pushed[k] < last_pushed[first_failed]))
+      first_failed = k;
   for (int k = 0; k < n; ++k) {
     const RunReport& r = reports[k];
     rep.completed = rep.completed && r.completed;
-    // The part that failed first says why; the others only stopped because of it.
-    if (!r.completed && rep.failure.empty() && r.failure != "stopped") {
+    if (k == first_failed && rep.failure.empty()) {
       std::ostringstream msg;
       msg << "warp column " << parts_[k]->column + 1 << " (heddles";
       for (int g : parts_[k]->heddles)

@@ -123,8 +123,11 @@ class ZeroPruner {
 
 /// KLU sparse LU (Davis & Palamadai Natarajan, ACM TOMS 37(3), 2010) of an unsymmetric matrix. The
 /// first factorization after restart() pivots; later ones of the same pattern (klu_refactor) keep its
-/// row order, at about half the cost, while the reciprocal pivot growth stays within a factor
-/// kRefactorGrowth of the pivoting one's; past that it pivots again.
+/// row order, at about half the cost, while the smallest pivot, relative to the largest (klu_rcond,
+/// O(n)), stays within a factor kRefactorGrowth of the pivoting one's; past that it pivots again.
+/// The solve refines on the true residual and falls back to UMFPACK when that fails, so this test
+/// only has to catch a pivot that has become tiny. (The reciprocal pivot growth, klu_rgrowth, is a
+/// sharper test but costs half a refactorization: a sixth of a whole run's time, measured.)
 class KluLU {
  public:
   KluLU() { klu_defaults(&common_); }
@@ -151,15 +154,14 @@ class KluLU {
     const auto t0 = Clock::now();
     ++stats.factorizations;
     if (numeric_ && pivots_valid_ && klu_refactor(Ap, Ai, Ax, symbolic_, numeric_, &common_) &&
-        klu_rgrowth(Ap, Ai, Ax, symbolic_, numeric_, &common_) &&
-        common_.rgrowth >= growth_ / kRefactorGrowth) {
+        klu_rcond(symbolic_, numeric_, &common_) && common_.rcond >= rcond_ / kRefactorGrowth) {
       stats.factorize_seconds += seconds_since(t0);
       return true;
     }
     if (numeric_) klu_free_numeric(&numeric_, &common_);
     numeric_ = klu_factor(Ap, Ai, Ax, symbolic_, &common_);
-    pivots_valid_ = numeric_ && klu_rgrowth(Ap, Ai, Ax, symbolic_, numeric_, &common_);
-    growth_ = common_.rgrowth;
+    pivots_valid_ = numeric_ && klu_rcond(symbolic_, numeric_, &common_);
+    rcond_ = common_.rcond;
     stats.factorize_seconds += seconds_since(t0);
     return numeric_ != nullptr && common_.status == KLU_OK;
   }
@@ -180,7 +182,7 @@ class KluLU {
   klu_numeric* numeric_ = nullptr;
   std::uint64_t pattern_ = 0;
   bool pivots_valid_ = false;
-  double growth_ = 0;  // reciprocal pivot growth of the last pivoting factorization
+  double rcond_ = 0;  // min |U_ii| / max |U_ii| of the last pivoting factorization
 };
 
 constexpr int kMaxKrylov = 40;              // GMRES iterations (no restart) before the LU fallback

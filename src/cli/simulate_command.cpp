@@ -496,6 +496,7 @@ int run_simulate(const SimulateOptions& opt) {
   if (split && !o.quiet && !ck)
     std::fprintf(stderr, "%s: %d warp columns solved side by side, %d DOFs in all (--no-split: one model)\n",
                  c.name.c_str(), parts->parts(), dofs);
+  if (split) parts->keep_meshes(o.vtu_every > 0);
   const full::RunReport rep = split ? parts->run(on_step, on_state, o.checkpoint_every)
                                     : whole->run(on_step, on_state, o.checkpoint_every);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");

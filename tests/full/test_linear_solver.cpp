@@ -133,7 +133,7 @@ TEST_CASE("linear solver: unsymmetric tangents by KLU LU, its row order kept whi
     ls.set_unsymmetric_method(SparseLinearSolver::Unsymmetric::klu);
     REQUIRE(ls.factorize(A, 7, false));
     // B's first diagonal entry is now tiny against its column. Whichever way the factorization goes
-    // (the kept row order, refined, or a pivoting one when the pivot growth says so), the solution
+    // (the kept row order, refined, or a pivoting one when the pivot check says so), the solution
     // is the dense LU's.
     Matrix B = A;
     B.coeffRef(0, 0) *= 1e-17;
@@ -150,7 +150,7 @@ TEST_CASE("linear solver: unsymmetric tangents by KLU LU, its row order kept whi
     REQUIRE(ls.factorize(B, 7, false));
     const Eigen::VectorXd y = ls.solve(b);
     // The kept row order would divide by the zero: klu_refactor reports it and KLU pivots again, so
-    // KLU solves it (no fallback to UMFPACK). Measured: this holds with the pivot growth check off,
+    // KLU solves it (no fallback to UMFPACK). Measured: this holds with the pivot check off,
     // so this section does not test that check.
     REQUIRE(y.allFinite());
     CHECK(relative_error(B, y, b) < 1e-9);
