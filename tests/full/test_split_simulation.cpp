@@ -2,8 +2,11 @@
 // parts against closed forms, the column cases, and a split run against the whole model.
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
+#include <thread>
 
 #include "full/harness/harness_checkpoint.hpp"
 #include "full/harness/harness_vtu.hpp"
@@ -141,4 +144,70 @@ TEST_CASE("a split run resumed from its state repeats the rest bit for bit", "[f
   SimulationState one_part = at4;
   one_part.parts.pop_back();
   CHECK_THROWS_AS(wrong.resume_from(one_part), std::invalid_argument);
+}
+
+TEST_CASE("a split run with one column slowed down reports the same steps in order",
+          "[full][split][harness]") {
+  // The columns run ahead of each other (up to kLeadSteps); what is reported must not depend on
+  // which one is ahead. Column 1 sleeps at every Newton iteration, so column 2 runs ahead.
+  HarnessCase c = read_case(kTestCases / "tiny-pair" / "case.toml");
+  c.card = read_loom_card(kTestCases / "tiny-pair" / "loom-card.csv");
+  std::vector<StepRecord> plain, slowed;
+  std::vector<int> states_plain, states_slowed;
+  SplitHarnessSimulation a(c, {});
+  REQUIRE(a.run([&](const StepRecord& s) { plain.push_back(s); },
+                [&](const SimulationState& s) { states_plain.push_back(s.step_counter); }, 2)
+              .completed);
+  SplitHarnessSimulation b(c, {});
+  b.set_trace(0, [](int, const Eigen::VectorXd&, const Eigen::VectorXd&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  });
+  b.keep_meshes(true);
+  // The mesh is the reported step's, whatever the columns' current states: each heddle's top (the
+  // first point of its cord) is at the height the step's record prescribes.
+  int tops = 0;
+  double worst = 0;
+  REQUIRE(b.run(
+               [&](const StepRecord& s) {
+                 slowed.push_back(s);
+                 const results::PolylineMesh m = harness_mesh(b, s.step, s.pick);
+                 const std::vector<double>* heddle = nullptr;
+                 const std::vector<double>* part = nullptr;
+                 for (const results::DataArray& array : m.cell_data) {
+                   if (array.name == "heddle") heddle = &array.values;
+                   if (array.name == "part") part = &array.values;
+                 }
+                 REQUIRE(heddle);
+                 REQUIRE(part);
+                 for (std::size_t l = 0; l < m.lines.size(); ++l)
+                   if ((*part)[l] == static_cast<double>(PartKind::cord)) {
+                     const int h = static_cast<int>((*heddle)[l]) - 1;
+                     worst = std::max(worst, std::abs(m.points[m.lines[l].front()].z() - s.z_top.at(h)));
+                     ++tops;
+                   }
+               },
+               [&](const SimulationState& s) { states_slowed.push_back(s.step_counter); }, 2)
+              .completed);
+  REQUIRE(slowed.size() == plain.size());
+  CHECK(tops == static_cast<int>(slowed.size()) * c.heddle_count());
+  CHECK(worst < 1e-12);
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    CHECK(slowed[i].step == plain[i].step);
+    CHECK(slowed[i].force == plain[i].force);
+    CHECK(slowed[i].iterations == plain[i].iterations);
+  }
+  CHECK(states_slowed == states_plain);
+}
+
+TEST_CASE("a split run whose column throws ends with that exception", "[full][split][harness]") {
+  HarnessCase c = read_case(kTestCases / "tiny-pair" / "case.toml");
+  c.card = read_loom_card(kTestCases / "tiny-pair" / "loom-card.csv");
+  SplitHarnessSimulation sim(c, {});
+  int calls = 0;
+  sim.set_trace(1, [&](int, const Eigen::VectorXd&, const Eigen::VectorXd&) {
+    if (++calls == 40) throw std::runtime_error("column 2 gave up");
+  });
+  int reported = 0;
+  CHECK_THROWS_WITH(sim.run([&](const StepRecord&) { ++reported; }), "column 2 gave up");
+  CHECK(reported < 8);
 }
