@@ -113,9 +113,6 @@ class PolylineBoxes {
   }
 
  private:
-  struct Box {
-    Eigen::Vector3d lo, hi;
-  };
   struct Best {
     int k;
     double t, d2;
@@ -123,18 +120,15 @@ class PolylineBoxes {
   Eigen::Vector3d node(int k) const { return x_.segment<3>(9 * beam_.nodes[k]); }
 
   void build(std::size_t i, int lo, int hi) {
-    Box& b = boxes_[i];
     if (hi - lo == 1) {
-      const Eigen::Vector3d a = node(lo), c = node(hi);
-      b.lo = a.cwiseMin(c), b.hi = a.cwiseMax(c);
+      boxes_[i] = segment_box({node(lo), node(hi), 0.0, 0, 0}, 0.0);
       return;
     }
     const int mid = lo + (hi - lo) / 2;
     build(2 * i + 1, lo, mid), build(2 * i + 2, mid, hi);
-    b.lo = boxes_[2 * i + 1].lo.cwiseMin(boxes_[2 * i + 2].lo);
-    b.hi = boxes_[2 * i + 1].hi.cwiseMax(boxes_[2 * i + 2].hi);
+    boxes_[i] = merge(boxes_[2 * i + 1], boxes_[2 * i + 2]);
   }
-  static double lower_bound(const Box& b, const Eigen::Vector3d& q) {
+  static double lower_bound(const AxisBox& b, const Eigen::Vector3d& q) {
     return (b.lo - q).cwiseMax(q - b.hi).cwiseMax(0.0).squaredNorm();
   }
   void search(std::size_t i, int lo, int hi, const Eigen::Vector3d& q, Best& best) const {
@@ -160,7 +154,7 @@ class PolylineBoxes {
   const Beam& beam_;
   const Eigen::VectorXd& x_;
   int k0_, k1_;
-  std::vector<Box> boxes_;
+  std::vector<AxisBox> boxes_;  // broad_phase.hpp's boxes, in chain order
 };
 
 // Closest point of beam b's axis to q over the chain parameters [p0, p1]: the polyline gives the

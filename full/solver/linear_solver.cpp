@@ -127,7 +127,7 @@ class ZeroPruner {
 /// O(n)), stays within a factor kRefactorGrowth of the pivoting one's; past that it pivots again.
 /// The solve refines on the true residual and falls back to UMFPACK when that fails, so this test
 /// only has to catch a pivot that has become tiny. (The reciprocal pivot growth, klu_rgrowth, is a
-/// sharper test but costs half a refactorization: a sixth of a whole run's time, measured.)
+/// sharper test but costs half a refactorization: 5 % of a whole interlock-28 run's profile, measured.)
 class KluLU {
  public:
   KluLU() { klu_defaults(&common_); }

@@ -4,7 +4,8 @@
     check_steps_csv.py OUT_DIR CASE_TOML
 
 - one row per recorded step, numbered 1..N as in efforts.csv, with efforts.csv's pick;
-- step_in_pick runs 1..transition_steps in pick 0 and 1..steps_per_shed in every pick (the case);
+- step_in_pick runs 1, 2, .. transition_steps in pick 0 and 1, 2, .. steps_per_shed in every pick
+  (the case);
 - the counts are whole numbers >= 0 and add up to no more than summary.json's totals (which also
   count the unrecorded settling stage); a step that was retried has retried >= 1, and the rows with
   retried >= 1 are at most summary.json's retried_steps;
@@ -51,7 +52,7 @@ for n, r in enumerate(rows, 1):
     last = transition if pick == 0 else per_shed
     previous = int(rows[n - 2]["step_in_pick"]) if n > 1 else 0
     same_stage = n > 1 and int(rows[n - 2]["pick"]) == pick
-    if not (1 <= k <= last) or k != (previous + 1 if same_stage else k):
+    if not (1 <= k <= last) or k != (previous + 1 if same_stage else 1):
         fail(f"step {step}: step_in_pick {k} (stage of {last} steps, previous row {previous})")
     for key in totals:
         v = int(r[key])
