@@ -234,7 +234,8 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
   LoadPath path(newton, {.initial_step = sub,
                          .min_step = sub / std::pow(2.0, settings_.max_cutbacks_per_step),
                          .max_step = sub,
-                         .growth = 2});
+                         .growth = 2,
+                         .max_failures_after_progress = settings_.max_failures_after_progress});
   // Timings go into the report however the stage ends.
   auto add_timings_to = [&](RunReport& to) {
     to.assembly_seconds += newton.timings().assembly_seconds;

@@ -68,8 +68,16 @@ struct HarnessRunSettings {
                         .residual_tolerance = 1e-5,
                         .increment_tolerance = 1e-8,
                         .relaxed_acceptance = 10};
-  int settle_steps = 4;             ///< load-ramp steps on the starting configuration
-  int max_cutbacks_per_step = 8;    ///< sub-step halvings before a step is given up
+  int settle_steps = 4;           ///< load-ramp steps on the starting configuration
+  int max_cutbacks_per_step = 8;  ///< sub-step halvings before a step is given up
+  /// ... or this many failed sub-steps in a row once a sub-step of the step has converged, and the
+  /// step goes to its retries (StepSettings::max_failures_after_progress; 0: no such limit). On
+  /// interlock-28's column 1, pick 10, steps 59 and 62 (heddles 1 to 4 going down together from all
+  /// up), a sub-step converged at 1/8 of the step, and from there every try failed down to 1/256
+  /// before its retry; with the limit at 2, those steps took 656 and 415 Newton iterations instead
+  /// of 1,456 and 1,651, converged on the same retry and gave the same efforts.csv to the last
+  /// digit (docs/harness-model.md, sixteenth session).
+  int max_failures_after_progress = 2;
   double blocked_tolerance = 5e-3;  ///< eyelet farther than this from its target: blocked [m]
   /// Largest prescribed motion of one solve [m]: a step that moves a heddle top or a yarn end
   /// farther is solved in that many sub-steps (outputs stay per step).

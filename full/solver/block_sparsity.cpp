@@ -8,26 +8,33 @@
 namespace heddle::full {
 
 void CouplingGraph::add_clique(std::span<const int> nodes) {
-  for (int i : nodes) {
+  for (int i : nodes)
     if (i < 0 || i >= node_count_)
       throw std::out_of_range("CouplingGraph::add_clique: node index out of range");
-    for (int j : nodes)
-      pairs_.emplace_back(j, i);
-  }
+  clique_nodes_.insert(clique_nodes_.end(), nodes.begin(), nodes.end());
+  clique_begin_.push_back(clique_nodes_.size());
 }
 
-std::vector<std::pair<int, int>> CouplingGraph::sorted_pairs() const {
-  std::vector<std::pair<int, int>> p = pairs_;
+std::vector<std::vector<int>> CouplingGraph::neighbours() const {
+  // Per node, then sorted: a contact set couples a few thousand cliques of 6 nodes, and one sort of
+  // all their pairs was most of a pattern's cost.
+  std::vector<std::vector<int>> out(node_count_);
   for (int i = 0; i < node_count_; ++i)
-    p.emplace_back(i, i);  // keep every diagonal block
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  return p;
+    out[i].push_back(i);  // keep every diagonal block
+  for (std::size_t c = 0; c + 1 < clique_begin_.size(); ++c) {
+    const std::span<const int> clique(clique_nodes_.data() + clique_begin_[c],
+                                      clique_begin_[c + 1] - clique_begin_[c]);
+    for (int j : clique)
+      out[j].insert(out[j].end(), clique.begin(), clique.end());
+  }
+  for (std::vector<int>& rows : out) {
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  }
+  return out;
 }
 
-BlockSparsity::BlockSparsity(const CouplingGraph& graph) : neighbours_(graph.node_count()) {
-  for (const auto& [col, row] : graph.sorted_pairs())
-    neighbours_[col].push_back(row);
+BlockSparsity::BlockSparsity(const CouplingGraph& graph) : neighbours_(graph.neighbours()) {
   column_offset_.resize(neighbours_.size() + 1);
   std::int64_t offset = 0;
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the structure

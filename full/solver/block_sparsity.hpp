@@ -33,12 +33,13 @@ class CouplingGraph {
   /// Couples every pair of the given nodes (and each node with itself).
   void add_clique(std::span<const int> nodes);
   int node_count() const { return node_count_; }
-  /// Sorted, unique (column, row) node pairs.
-  std::vector<std::pair<int, int>> sorted_pairs() const;
+  /// For each node, the nodes coupled with it (itself included), sorted and unique.
+  std::vector<std::vector<int>> neighbours() const;
 
  private:
   int node_count_;
-  std::vector<std::pair<int, int>> pairs_;
+  std::vector<int> clique_nodes_;             // the cliques' nodes, one after the other
+  std::vector<std::size_t> clique_begin_{0};  // where each clique starts in clique_nodes_, and the end
 };
 
 struct BlockRef {

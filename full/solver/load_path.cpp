@@ -20,6 +20,7 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
   double step = std::clamp(settings_.initial_step, settings_.min_step, settings_.max_step);
   Eigen::VectorXd previous;  // the converged state before x, for the predictor
   double previous_step = 0;
+  int failures_in_a_row = 0;
 
   while (direction * (to - res.lambda) > 1e-14 * std::abs(span)) {
     step = std::min(step, direction * (to - res.lambda));
@@ -39,9 +40,13 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
       ++res.cutbacks;
       res.failure = nr;
       if (step <= settings_.min_step * (1 + 1e-12)) return res;
+      if (settings_.max_failures_after_progress > 0 && res.steps > 0 &&
+          ++failures_in_a_row >= settings_.max_failures_after_progress)
+        return res;
       step = std::max(0.5 * step, settings_.min_step);
       continue;
     }
+    failures_in_a_row = 0;
     previous = x;
     previous_step = step;
     x = trial;

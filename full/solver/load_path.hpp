@@ -5,7 +5,8 @@
 /// A step that fails (any Newton status but converged) is undone and retried at half the size; a
 /// step that converges in at most `easy_iterations` lets the next one grow by `growth`. The predictor
 /// extrapolates the last two converged states. The path stops, with the reached λ and the failing
-/// Newton report, when the step would fall below `min_step`: the caller reports or checkpoints.
+/// Newton report, when the step would fall below `min_step`, or after `max_failures_after_progress`
+/// failures in a row once it has converged a step: the caller reports, retries or checkpoints.
 ///
 /// Example:
 ///   LoadPath path(newton, {.initial_step = 0.05});
@@ -25,8 +26,12 @@ struct StepSettings {
   double max_step = 1.0;      ///< largest Δλ
   double growth = 1.5;        ///< Δλ factor after an easy step
   int easy_iterations = 6;    ///< Newton iterations that count as easy
-  bool extrapolate = false;   ///< secant predictor from the last two converged states (off: it stretches
-                              ///< slender beams along chords; measured worse for the cantilever)
+  /// Once the path has converged a step, give up after this many failed solves in a row (0: only
+  /// at min_step). A solve that fails from a converged intermediate state at one size and at half
+  /// of it seldom converges at a smaller one: the trouble is the state, not the step.
+  int max_failures_after_progress = 0;
+  bool extrapolate = false;  ///< secant predictor from the last two converged states (off: it stretches
+                             ///< slender beams along chords; measured worse for the cantilever)
 };
 
 struct PathResult {

@@ -107,6 +107,59 @@ TEST_CASE("non-convergence is a status, not a crash or NaN", "[full][newton][loa
   CHECK(x.allFinite());
 }
 
+namespace {
+// One free DOF on a spring that follows the load factor up to lambda_star; past it the residual is
+// 1 whatever x is (no equilibrium): the model of a state from which no step size converges.
+struct SpringWithoutEquilibriumPast : Term {
+  double k = 10, lambda_star = 0.1;
+  void declare_coupling(CouplingGraph& g) const override { g.add_clique(std::vector<int>{0}); }
+  void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
+                TangentScatter* K) const override {
+    r[0] += lambda <= lambda_star ? k * (x[0] - lambda) : 1.0;
+    if (K) {
+      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
+      block(0, 0) = k;
+      K->add_block(0, 0, block);
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("after progress, a path gives up after max_failures_after_progress failures in a row",
+          "[full][newton][load_path]") {
+  SpringWithoutEquilibriumPast spring;
+  StaticProblem problem(9, 1.0);
+  problem.add_term(spring);
+  for (int c = 1; c < 9; ++c)
+    problem.prescribe(c, 0.0);
+  NewtonSolver newton(problem, {.max_iterations = 5});
+  // Steps of 0.5, 0.25, 0.125 fail before any progress and are cut back whatever the limit;
+  // 0.0625 converges; then 0.0625 (to 0.125) fails, 0.03125 converges at 0.09375, and 0.03125 and
+  // 0.015625 fail: the second failure in a row since that progress.
+  for (const int limit : {0, 2}) {
+    LoadPath path(newton, {.initial_step = 0.5,
+                           .min_step = 0.5 / 256,
+                           .max_step = 0.5,
+                           .growth = 1,
+                           .max_failures_after_progress = limit});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+    const PathResult res = path.follow(x, 0, 1);
+    INFO("limit " << limit);
+    CHECK_FALSE(res.completed);
+    CHECK(res.failure.status != NewtonStatus::converged);
+    CHECK(x[0] == Approx(res.lambda).epsilon(1e-12));  // the last converged state is kept
+    if (limit == 2) {
+      CHECK(res.lambda == 0.09375);
+      CHECK(res.cutbacks == 6);
+      CHECK(res.steps == 2);
+    } else {  // halvings on to min_step, creeping up to lambda_star
+      CHECK(res.lambda > 0.09375);
+      CHECK(res.lambda <= spring.lambda_star);
+      CHECK(res.cutbacks > 6);
+    }
+  }
+}
+
 TEST_CASE("a free-floating beam gives a status, not a crash", "[full][newton]") {
   Cantilever c(3);
   BeamTerm beams(c.model);
@@ -246,10 +299,8 @@ TEST_CASE("damped corrections end the limit cycle that full ones circle", "[full
     problem.prescribe(c, 0.0);
   const double u = 1e-4;
   for (const double damping : {1.0, 0.3}) {
-    NewtonSolver newton(problem, {.max_iterations = 40,
-                                  .residual_tolerance = 1e-3,
-                                  .damping_after = 2,
-                                  .damping = damping});
+    NewtonSolver newton(
+        problem, {.max_iterations = 40, .residual_tolerance = 1e-3, .damping_after = 2, .damping = damping});
     Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
     x[0] = -u;
     const NewtonResult r = newton.solve(x, 1);
