@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <tuple>
 
@@ -310,7 +311,28 @@ std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
   auto before = [](const Key& p, const Key& q) {
     return std::tie(p.ba, p.bb, p.ia, p.ib) < std::tie(q.ba, q.bb, q.ia, q.ib);
   };
-  std::sort(keys.begin(), keys.end(), before);
+  // The same order by one 64-bit integer per key where every field fits in 16 bits (a whole
+  // interlock-28 column: 40 beams, 231 nodes): a tenth of the detection's time went to the
+  // four-field comparisons.
+  const bool packable = std::all_of(keys.begin(), keys.end(), [](const Key& k) {
+    return std::max({k.ba, k.bb, k.ia, k.ib}) < (1 << 16) && std::min({k.ba, k.bb, k.ia, k.ib}) >= 0;
+  });
+  if (packable) {
+    std::vector<std::pair<std::uint64_t, int>> packed(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const Key& k = keys[i];
+      packed[i] = {(std::uint64_t(k.ba) << 48) | (std::uint64_t(k.bb) << 32) | (std::uint64_t(k.ia) << 16) |
+                       std::uint64_t(k.ib),
+                   static_cast<int>(i)};
+    }
+    std::sort(packed.begin(), packed.end());
+    std::vector<Key> sorted(keys.size());
+    for (std::size_t i = 0; i < packed.size(); ++i)
+      sorted[i] = keys[packed[i].second];
+    keys = std::move(sorted);
+  } else {
+    std::sort(keys.begin(), keys.end(), before);
+  }
   // Each key is joined with the later keys of its beam pair at (ia, ib + 1) and (ia + 1, ib − 1 to
   // ib + 1), in sorted order, found by search: along two parallel yarns an index ia has dozens of
   // candidates ib, and a scan of all of them was a tenth of a run (docs/benchmarks.md).

@@ -64,14 +64,25 @@ class ZeroPruner {
       return fingerprint;
     }
     const double* a = A.valuePtr();
-    const int* outer = A.outerIndexPtr();
-    const int* inner = A.innerIndexPtr();
+    double* b = nullptr;
     // Entries kept earlier in this Newton solve stay (both patterns are sorted by row within a
     // column): a contact that opens for an iterate does not change the pattern back and forth.
     const bool union_with_b = keep_previous_ && B_.rows() == A.rows();
+    // Most iterates of a solve: the same pattern of A as the last call, and none of the entries
+    // dropped then has become nonzero, so B's pattern is the same: only its values are copied.
+    if (union_with_b && kept_from_ == fingerprint &&
+        std::none_of(dropped_.begin(), dropped_.end(),
+                     [&](int k) { return a[k] != 0 || a[mirror_[k]] != 0; })) {
+      b = B_.valuePtr();
+      for (std::size_t m = 0; m < kept_.size(); ++m)
+        b[m] = a[kept_[m]];
+      return pruned_pattern_;
+    }
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
     const int* b_outer = B_.outerIndexPtr();
     const int* b_inner = B_.innerIndexPtr();
-    kept_.clear(), outer_.assign(A.outerSize() + 1, 0), inner_.clear();
+    kept_.clear(), dropped_.clear(), outer_.assign(A.outerSize() + 1, 0), inner_.clear();
     for (int j = 0; j < A.outerSize(); ++j) {
       int p = union_with_b ? b_outer[j] : 0;
       const int p_end = union_with_b ? b_outer[j + 1] : 0;
@@ -81,10 +92,13 @@ class ZeroPruner {
         const bool before = p < p_end && b_inner[p] == inner[k];
         if (inner[k] == j || a[k] != 0 || a[mirror_[k]] != 0 || before)
           kept_.push_back(k), inner_.push_back(inner[k]);
+        else
+          dropped_.push_back(k);
       }
       outer_[j + 1] = static_cast<int>(inner_.size());
     }
     keep_previous_ = true;
+    kept_from_ = fingerprint;
     const bool same = B_.rows() == A.rows() && B_.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
                       std::equal(outer_.begin(), outer_.end(), B_.outerIndexPtr()) &&
                       std::equal(inner_.begin(), inner_.end(), B_.innerIndexPtr());
@@ -100,7 +114,7 @@ class ZeroPruner {
         h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
       pruned_pattern_ = h;
     }
-    double* b = B_.valuePtr();
+    b = B_.valuePtr();
     for (std::size_t m = 0; m < kept_.size(); ++m)
       b[m] = a[kept_[m]];
     return pruned_pattern_;
@@ -117,6 +131,8 @@ class ZeroPruner {
   std::uint64_t source_pattern_ = 0, pruned_pattern_ = 0;
   bool source_known_ = false;
   std::vector<int> kept_;           // indices into A's values, in CSC order
+  std::vector<int> dropped_;        // the others (A's entries that are zero with their mirror)
+  std::uint64_t kept_from_ = 0;     // the pattern of A that kept_ and dropped_ index
   std::vector<int> outer_, inner_;  // the kept pattern, before it is compared with B's
   Matrix B_;
 };

@@ -44,7 +44,22 @@ void NewtonSolver::ensure_pattern() {
   pattern_ = std::make_unique<BlockSparsity>(graph);
   K_ = pattern_->make_matrix();
   revisions_ = std::move(revisions);
+  index_entries();
   timings_.pattern_seconds += seconds_since(t0);
+}
+
+void NewtonSolver::index_entries() {
+  free_diagonal_.clear(), fixed_entries_.clear();
+  const int* outer = K_.outerIndexPtr();
+  const int* inner = K_.innerIndexPtr();
+  for (int j = 0; j < K_.outerSize(); ++j) {
+    const bool column_fixed = problem_.is_prescribed(j);
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      if (inner[k] == j && !column_fixed) free_diagonal_.emplace_back(j, k);
+      if (column_fixed || problem_.is_prescribed(inner[k])) fixed_entries_.emplace_back(k, inner[k] == j);
+    }
+  }
+  indexed_prescribed_ = problem_.prescribed().size();
 }
 
 void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r, bool with_tangent) {
@@ -57,46 +72,37 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
     return;
   }
   ensure_pattern();
-  std::fill(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), 0.0);
+  if (indexed_prescribed_ != problem_.prescribed().size()) index_entries();
+  double* values = K_.valuePtr();
+  std::fill(values, values + K_.nonZeros(), 0.0);
   TangentScatter scatter(*pattern_, K_);
   for (const Term* t : problem_.terms())
     t->assemble(x, lambda, r, &scatter);
 
   // Prescribed DOFs: identity rows and columns, scaled like the rest of the diagonal.
   double diag_sum = 0, roundoff2 = 0;
-  int diag_count = 0;
-  for (int j = 0; j < K_.outerSize(); ++j)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
-      if (it.row() == j && !problem_.is_prescribed(j)) {
-        diag_sum += std::abs(it.value());
-        ++diag_count;
-        // The residual that a perturbation of x_i by ε |x_i| produces: positions scale with the model
-        // size, directors are O(1).
-        const double magnitude = (j % kBlock < 3) ? problem_.length_scale() : 1.0;
-        roundoff2 += std::pow(it.value() * magnitude, 2);
-      }
+  for (const auto& [j, k] : free_diagonal_) {
+    diag_sum += std::abs(values[k]);
+    // The residual that a perturbation of x_i by ε |x_i| produces: positions scale with the model
+    // size, directors are O(1).
+    const double magnitude = (j % kBlock < 3) ? problem_.length_scale() : 1.0;
+    roundoff2 += std::pow(values[k] * magnitude, 2);
+  }
+  const auto diag_count = static_cast<int>(free_diagonal_.size());
   roundoff_force_ = kRoundoffFactor * std::numeric_limits<double>::epsilon() * std::sqrt(roundoff2);
   const double scale = diag_count > 0 && diag_sum > 0 ? diag_sum / diag_count : 1.0;
   if (settings_.director_shift > 0) {
     double director_sum = 0;
     int director_count = 0;
-    for (int j = 0; j < K_.outerSize(); ++j)
-      if (j % kBlock >= 3 && !problem_.is_prescribed(j))
-        for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
-          if (it.row() == j) director_sum += std::abs(it.value()), ++director_count;
+    for (const auto& [j, k] : free_diagonal_)
+      if (j % kBlock >= 3) director_sum += std::abs(values[k]), ++director_count;
     const double shift =
         settings_.director_shift * (director_count > 0 ? director_sum / director_count : 0.0);
-    for (int j = 0; j < K_.outerSize(); ++j)
-      if (j % kBlock >= 3 && !problem_.is_prescribed(j))
-        for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
-          if (it.row() == j) it.valueRef() += shift;
+    for (const auto& [j, k] : free_diagonal_)
+      if (j % kBlock >= 3) values[k] += shift;
   }
-  for (int j = 0; j < K_.outerSize(); ++j) {
-    const bool column_fixed = problem_.is_prescribed(j);
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
-      if (column_fixed || problem_.is_prescribed(static_cast<int>(it.row())))
-        it.valueRef() = (it.row() == j) ? scale : 0.0;
-  }
+  for (const auto& [k, diagonal] : fixed_entries_)
+    values[k] = diagonal ? scale : 0.0;
   ++timings_.assemblies;
   timings_.assembly_seconds += seconds_since(t0);
 }
