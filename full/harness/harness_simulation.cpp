@@ -235,7 +235,8 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
                          .min_step = sub / std::pow(2.0, settings_.max_cutbacks_per_step),
                          .max_step = sub,
                          .growth = 2,
-                         .max_failures_after_progress = settings_.max_failures_after_progress});
+                         .max_failures_after_progress = settings_.max_failures_after_progress,
+                         .extrapolate = settings_.predictor});
   // Timings go into the report however the stage ends.
   auto add_timings_to = [&](RunReport& to) {
     to.assembly_seconds += newton.timings().assembly_seconds;
@@ -266,7 +267,9 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     const Eigen::VectorXd x_before = x_;  // the step's start, for the retries (x and the contact
     ContactMemory memory_before;          // memory are the whole state a step starts from)
     if (!retries.empty()) memory_before = contact_->memory();
-    PathResult res = path.follow(x_, (s - 1) * h, s * h);
+    // The predictor goes on with the stage's motion over its last step (none at a stage's start).
+    const Eigen::VectorXd* last_step_start = x_previous_.size() == x_.size() ? &x_previous_ : nullptr;
+    PathResult res = path.follow(x_, (s - 1) * h, s * h, {}, last_step_start, h);
     int retried = 0;
     double stabilization_force = 0;
     for (std::size_t k = 0; !res.completed && k < retries.size(); ++k) {
@@ -285,7 +288,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
         stabilization.begin_step(
             x_, (s - 1) * h,
             x_previous_.size() == x_.size() ? Eigen::VectorXd((x_ - x_previous_) / h) : Eigen::VectorXd());
-      PathResult again = path.follow(x_, (s - 1) * h, s * h);
+      PathResult again = path.follow(x_, (s - 1) * h, s * h, {}, last_step_start, h);
       if (again.completed) stabilization_force = stabilization.largest_committed_force();
       if (again.completed && retry.stabilization > 0)
         stabilization_force = release_drag(newton, stabilization, retry.stabilization, s * h,

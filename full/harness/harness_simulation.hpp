@@ -78,6 +78,10 @@ struct HarnessRunSettings {
   /// of 1,456 and 1,651, converged on the same retry and gave the same efforts.csv to the last
   /// digit (docs/harness-model.md, sixteenth session).
   int max_failures_after_progress = 2;
+  /// Start each solve from the last converged state moved on by the stage's motion over its last
+  /// step (the secant predictor, StepSettings::extrapolate), instead of from that state; a solve
+  /// that fails from the predictor is tried once from the state itself before any cut-back.
+  bool predictor = true;
   double blocked_tolerance = 5e-3;  ///< eyelet farther than this from its target: blocked [m]
   /// Largest prescribed motion of one solve [m]: a step that moves a heddle top or a yarn end
   /// farther is solved in that many sub-steps (outputs stay per step).

@@ -6,7 +6,8 @@
 
 namespace heddle::full {
 
-PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const StepCallback& on_step) {
+PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const StepCallback& on_step,
+                            const Eigen::VectorXd* history, double history_step) {
   if (!(settings_.initial_step > 0) || !(settings_.min_step > 0) || settings_.max_step < settings_.min_step)
     throw std::invalid_argument("StepSettings: need 0 < min_step <= max_step and initial_step > 0");
   PathResult res;
@@ -20,6 +21,8 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
   double step = std::clamp(settings_.initial_step, settings_.min_step, settings_.max_step);
   Eigen::VectorXd previous;  // the converged state before x, for the predictor
   double previous_step = 0;
+  if (history && history->size() == x.size() && history_step > 0)
+    previous = *history, previous_step = history_step;
   int failures_in_a_row = 0;
 
   while (direction * (to - res.lambda) > 1e-14 * std::abs(span)) {
@@ -28,7 +31,7 @@ PathResult LoadPath::follow(Eigen::VectorXd& x, double from, double to, const St
     Eigen::VectorXd trial = x;
     if (settings_.extrapolate && previous.size() == x.size() && previous_step > 0)
       trial += (step / previous_step) * (x - previous);
-    NewtonResult nr = newton_.solve(trial, target);
+    NewtonResult nr = newton_.solve(trial, target, &x);
     res.iterations += nr.iterations;
     if (nr.status != NewtonStatus::converged && settings_.extrapolate && previous.size() == x.size()) {
       // Retry once from the last converged state before cutting back: the predictor may be to blame.

@@ -50,7 +50,10 @@ class LoadPath {
   using StepCallback = std::function<void(double lambda, const NewtonResult&, const Eigen::VectorXd& x)>;
 
   LoadPath(NewtonSolver& newton, StepSettings settings = {}) : newton_(newton), settings_(settings) {}
-  PathResult follow(Eigen::VectorXd& x, double from, double to, const StepCallback& on_step = {});
+  /// `previous`, `previous_step`: the converged state one step of `previous_step` before x (the
+  /// last step of an earlier call), for the predictor of the first step when `extrapolate` is on.
+  PathResult follow(Eigen::VectorXd& x, double from, double to, const StepCallback& on_step = {},
+                    const Eigen::VectorXd* previous = nullptr, double previous_step = 0);
 
  private:
   NewtonSolver& newton_;

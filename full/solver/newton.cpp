@@ -136,11 +136,11 @@ void NewtonSolver::accept_relaxed(Eigen::VectorXd& x, const Eigen::VectorXd& x_b
   res.relaxed = true;
 }
 
-NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda) {
+NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen::VectorXd* converged) {
   NewtonResult res;
   linear_.forget_failures();
   for (Term* t : problem_.terms())
-    t->newton_begin(x);
+    t->newton_begin(converged && converged->size() == x.size() ? *converged : x);
   problem_.apply_prescribed(x, lambda);
   const bool symmetric = problem_.symmetric();
   const double L = problem_.length_scale();

@@ -104,7 +104,9 @@ class NewtonSolver {
 
   /// Solves R(x, λ) = 0 starting from x (prescribed DOFs are set to their λ values first). On any
   /// status but converged, x holds the last finite iterate; the caller decides what to keep.
-  NewtonResult solve(Eigen::VectorXd& x, double lambda);
+  /// `converged`: the last converged state when x is a predictor away from it; the terms begin the
+  /// solve there (friction's slip and the beams' mixed stresses are measured from it), not at x.
+  NewtonResult solve(Eigen::VectorXd& x, double lambda, const Eigen::VectorXd* converged = nullptr);
 
   /// Tells every term that a load step converged at x (friction history, penalties).
   void commit_step(const Eigen::VectorXd& x) {

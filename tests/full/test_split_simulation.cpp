@@ -202,12 +202,20 @@ TEST_CASE("a split run with one column slowed down reports the same steps in ord
 TEST_CASE("a split run whose column throws ends with that exception", "[full][split][harness]") {
   HarnessCase c = read_case(kTestCases / "tiny-pair" / "case.toml");
   c.card = read_loom_card(kTestCases / "tiny-pair" / "loom-card.csv");
+  // Column 2's Newton iterates over the whole run, and the steps reported, without the throw.
+  int iterates = 0, steps = 0;
+  {
+    SplitHarnessSimulation whole(c, {});
+    whole.set_trace(1, [&](int, const Eigen::VectorXd&, const Eigen::VectorXd&) { ++iterates; });
+    whole.run([&](const StepRecord&) { ++steps; });
+  }
+  REQUIRE(iterates > 2);
   SplitHarnessSimulation sim(c, {});
   int calls = 0;
   sim.set_trace(1, [&](int, const Eigen::VectorXd&, const Eigen::VectorXd&) {
-    if (++calls == 40) throw std::runtime_error("column 2 gave up");
+    if (++calls == iterates / 2) throw std::runtime_error("column 2 gave up");
   });
   int reported = 0;
   CHECK_THROWS_WITH(sim.run([&](const StepRecord&) { ++reported; }), "column 2 gave up");
-  CHECK(reported < 8);
+  CHECK(reported < steps);
 }
