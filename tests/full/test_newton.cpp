@@ -30,6 +30,17 @@ struct Cantilever {
 };
 }  // namespace
 
+namespace {
+// One node's 9 DOFs with all but the first held at 0: the problem of a term on one scalar DOF.
+StaticProblem scalar_problem(Term& term) {
+  StaticProblem problem(9, 1.0);
+  problem.add_term(term);
+  for (int c = 1; c < 9; ++c)
+    problem.prescribe(c, 0.0);
+  return problem;
+}
+}  // namespace
+
 TEST_CASE("reactions balance the applied load", "[full][newton]") {
   Cantilever c(8);
   BeamTerm beams(c.model);
@@ -128,10 +139,7 @@ struct SpringWithoutEquilibriumPast : Term {
 TEST_CASE("after progress, a path gives up after max_failures_after_progress failures in a row",
           "[full][newton][load_path]") {
   SpringWithoutEquilibriumPast spring;
-  StaticProblem problem(9, 1.0);
-  problem.add_term(spring);
-  for (int c = 1; c < 9; ++c)
-    problem.prescribe(c, 0.0);
+  StaticProblem problem = scalar_problem(spring);
   NewtonSolver newton(problem, {.max_iterations = 5});
   // Steps of 0.5, 0.25, 0.125 fail before any progress and are cut back whatever the limit;
   // 0.0625 converges; then 0.0625 (to 0.125) fails, 0.03125 converges at 0.09375, and 0.03125 and
@@ -194,10 +202,7 @@ struct KinkedSpring : Term {
 
 TEST_CASE("a limit cycle within the relaxed factor is accepted at its best iterate", "[full][newton]") {
   KinkedSpring spring;
-  StaticProblem problem(9, 1.0);
-  problem.add_term(spring);
-  for (int c = 1; c < 9; ++c)
-    problem.prescribe(c, 0.0);
+  StaticProblem problem = scalar_problem(spring);
   // From x = −u the residuals alternate 2 √u (first, so F_ref = 2 √u) and √u at x = +u. With a
   // relative tolerance of 0.1 the criterion is 0.2 √u: the best iterate is 5 times above it.
   const double u = 1e-4, best = std::sqrt(u);
@@ -249,10 +254,7 @@ struct MovingAnchor : Term {
 TEST_CASE("a term renewed at a converged iterate is tested again, and Newton goes on to its equilibrium",
           "[full][newton]") {
   MovingAnchor spring;
-  StaticProblem problem(9, 1.0);
-  problem.add_term(spring);
-  for (int c = 1; c < 9; ++c)
-    problem.prescribe(c, 0.0);
+  StaticProblem problem = scalar_problem(spring);
   NewtonSolver newton(problem);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
   const NewtonResult r = newton.solve(x, 1);
@@ -293,10 +295,7 @@ TEST_CASE("damped corrections end the limit cycle that full ones circle", "[full
   // x_j = −0.4^j u, with the residual 2 √|x_j|. The test 1e-3 F_ref = 2e-3 √u first holds at
   // 0.4^j <= 1e-6, j = 16: 18 corrections.
   KinkedSpring spring;
-  StaticProblem problem(9, 1.0);
-  problem.add_term(spring);
-  for (int c = 1; c < 9; ++c)
-    problem.prescribe(c, 0.0);
+  StaticProblem problem = scalar_problem(spring);
   const double u = 1e-4;
   for (const double damping : {1.0, 0.3}) {
     NewtonSolver newton(
