@@ -168,6 +168,54 @@ TEST_CASE("after progress, a path gives up after max_failures_after_progress fai
   }
 }
 
+namespace {
+// x follows the load factor on a spring; records where each solve's terms began.
+struct RecordsBegin : Term {
+  double k = 10;
+  std::vector<double> begun;
+  void declare_coupling(CouplingGraph& g) const override { g.add_clique(std::vector<int>{0}); }
+  void newton_begin(const Eigen::VectorXd& x) override { begun.push_back(x[0]); }
+  void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
+                TangentScatter* K) const override {
+    r[0] += k * (x[0] - lambda);
+    if (K) {
+      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
+      block(0, 0) = k;
+      K->add_block(0, 0, block);
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("the predictor starts Newton on the last step's motion, the terms at the converged state",
+          "[full][newton][load_path]") {
+  // Converged at lambda = 0.25 (x = 0.25) and 0.5 (x = 0.5); the next step to 0.75. The secant
+  // predictor lands on x = 0.75, the solution: the first residual is 0. From x = 0.5 it is
+  // k (0.5 - 0.75) = -2.5.
+  for (const bool with_history : {true, false}) {
+    RecordsBegin spring;
+    StaticProblem problem = scalar_problem(spring);
+    NewtonSolver newton(problem);
+    LoadPath path(
+        newton, {.initial_step = 0.25, .min_step = 0.25, .max_step = 0.25, .growth = 1, .extrapolate = true});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(9), before = Eigen::VectorXd::Zero(9);
+    x[0] = 0.5, before[0] = 0.25;
+    double first_residual = -1;
+    const PathResult res = path.follow(
+        x, 0.5, 0.75,
+        [&](double, const NewtonResult& nr, const Eigen::VectorXd&) {
+          first_residual = nr.residual_history.front();
+        },
+        with_history ? &before : nullptr, 0.25);
+    INFO("with history " << with_history);
+    REQUIRE(res.completed);
+    CHECK(x[0] == Approx(0.75).epsilon(1e-12));
+    REQUIRE(spring.begun.size() == 1);
+    CHECK(spring.begun[0] == 0.5);  // the converged state, not the predictor's 0.75
+    CHECK(first_residual == Approx(with_history ? 0.0 : 2.5).margin(1e-12));
+  }
+}
+
 TEST_CASE("a free-floating beam gives a status, not a crash", "[full][newton]") {
   Cantilever c(3);
   BeamTerm beams(c.model);
