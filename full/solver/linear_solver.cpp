@@ -64,20 +64,32 @@ class ZeroPruner {
       return fingerprint;
     }
     const double* a = A.valuePtr();
-    double* b = nullptr;
     // Entries kept earlier in this Newton solve stay (both patterns are sorted by row within a
     // column): a contact that opens for an iterate does not change the pattern back and forth.
     const bool union_with_b = keep_previous_ && B_.rows() == A.rows();
     // Most iterates of a solve: the same pattern of A as the last call, and none of the entries
     // dropped then has become nonzero, so B's pattern is the same: only its values are copied.
-    if (union_with_b && kept_from_ == fingerprint &&
-        std::none_of(dropped_.begin(), dropped_.end(),
-                     [&](int k) { return a[k] != 0 || a[mirror_[k]] != 0; })) {
-      b = B_.valuePtr();
-      for (std::size_t m = 0; m < kept_.size(); ++m)
-        b[m] = a[kept_[m]];
-      return pruned_pattern_;
-    }
+    const bool pattern_holds = union_with_b && kept_from_ == fingerprint &&
+                               std::none_of(dropped_.begin(), dropped_.end(),
+                                            [&](int k) { return a[k] != 0 || a[mirror_[k]] != 0; });
+    if (!pattern_holds) prune(A, union_with_b), kept_from_ = fingerprint;
+    keep_previous_ = true;
+    double* b = B_.valuePtr();
+    for (std::size_t m = 0; m < kept_.size(); ++m)
+      b[m] = a[kept_[m]];
+    return pruned_pattern_;
+  }
+  const Matrix& matrix() const { return B_; }
+  /// A Newton solve starts: the next pattern is what is nonzero then, whatever was kept before (so
+  /// that a solve does not depend on the ones before it, and a resumed run repeats an
+  /// uninterrupted one).
+  void restart() { keep_previous_ = false; }
+
+ private:
+  /// B's pattern (kept_, dropped_, and B_ resized when it changed) from A's nonzeros, its diagonal
+  /// and, with union_with_b, B's entries so far.
+  void prune(const Matrix& A, bool union_with_b) {
+    const double* a = A.valuePtr();
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
     const int* b_outer = B_.outerIndexPtr();
@@ -97,35 +109,22 @@ class ZeroPruner {
       }
       outer_[j + 1] = static_cast<int>(inner_.size());
     }
-    keep_previous_ = true;
-    kept_from_ = fingerprint;
     const bool same = B_.rows() == A.rows() && B_.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
                       std::equal(outer_.begin(), outer_.end(), B_.outerIndexPtr()) &&
                       std::equal(inner_.begin(), inner_.end(), B_.innerIndexPtr());
-    if (!same) {
-      B_.resize(A.rows(), A.cols());
-      B_.resizeNonZeros(static_cast<Eigen::Index>(inner_.size()));
-      std::copy(outer_.begin(), outer_.end(), B_.outerIndexPtr());
-      std::copy(inner_.begin(), inner_.end(), B_.innerIndexPtr());
-      std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a over the column counts and row indices
-      for (int v : outer_)
-        h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
-      for (int v : inner_)
-        h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
-      pruned_pattern_ = h;
-    }
-    b = B_.valuePtr();
-    for (std::size_t m = 0; m < kept_.size(); ++m)
-      b[m] = a[kept_[m]];
-    return pruned_pattern_;
+    if (same) return;
+    B_.resize(A.rows(), A.cols());
+    B_.resizeNonZeros(static_cast<Eigen::Index>(inner_.size()));
+    std::copy(outer_.begin(), outer_.end(), B_.outerIndexPtr());
+    std::copy(inner_.begin(), inner_.end(), B_.innerIndexPtr());
+    std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a over the column counts and row indices
+    for (int v : outer_)
+      h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
+    for (int v : inner_)
+      h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ULL;
+    pruned_pattern_ = h;
   }
-  const Matrix& matrix() const { return B_; }
-  /// A Newton solve starts: the next pattern is what is nonzero then, whatever was kept before (so
-  /// that a solve does not depend on the ones before it, and a resumed run repeats an
-  /// uninterrupted one).
-  void restart() { keep_previous_ = false; }
 
- private:
   bool keep_previous_ = false;
   std::vector<int> mirror_;  // of A's pattern
   std::uint64_t source_pattern_ = 0, pruned_pattern_ = 0;

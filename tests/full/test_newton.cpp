@@ -31,6 +31,13 @@ struct Cantilever {
 }  // namespace
 
 namespace {
+// The tangent of a term on the first DOF of node 0: k there, zero elsewhere in the block.
+void add_scalar_stiffness(TangentScatter& K, double k) {
+  Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
+  block(0, 0) = k;
+  K.add_block(0, 0, block);
+}
+
 // One node's 9 DOFs with all but the first held at 0: the problem of a term on one scalar DOF.
 StaticProblem scalar_problem(Term& term) {
   StaticProblem problem(9, 1.0);
@@ -127,11 +134,7 @@ struct SpringWithoutEquilibriumPast : Term {
   void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
                 TangentScatter* K) const override {
     r[0] += lambda <= lambda_star ? k * (x[0] - lambda) : 1.0;
-    if (K) {
-      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
-      block(0, 0) = k;
-      K->add_block(0, 0, block);
-    }
+    if (K) add_scalar_stiffness(*K, k);
   }
 };
 }  // namespace
@@ -178,11 +181,7 @@ struct RecordsBegin : Term {
   void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
                 TangentScatter* K) const override {
     r[0] += k * (x[0] - lambda);
-    if (K) {
-      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
-      block(0, 0) = k;
-      K->add_block(0, 0, block);
-    }
+    if (K) add_scalar_stiffness(*K, k);
   }
 };
 }  // namespace
@@ -239,11 +238,7 @@ struct KinkedSpring : Term {
   void assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, TangentScatter* K) const override {
     const double u = x[0], s = std::sqrt(std::abs(u));
     r[0] += u > 0 ? s : -2 * s;
-    if (K) {
-      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
-      block(0, 0) = u > 0 ? 0.5 / s : 1 / s;
-      K->add_block(0, 0, block);
-    }
+    if (K) add_scalar_stiffness(*K, u > 0 ? 0.5 / s : 1 / s);
   }
 };
 }  // namespace
@@ -285,11 +280,7 @@ struct MovingAnchor : Term {
   void declare_coupling(CouplingGraph& g) const override { g.add_clique(std::vector<int>{0}); }
   void assemble(const Eigen::VectorXd& x, double, Eigen::VectorXd& r, TangentScatter* K) const override {
     r[0] += k * (x[0] - anchor);
-    if (K) {
-      Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
-      block(0, 0) = k;
-      K->add_block(0, 0, block);
-    }
+    if (K) add_scalar_stiffness(*K, k);
   }
   bool refresh_at_convergence(const Eigen::VectorXd&) override {
     if (anchor == renewed) return false;
