@@ -225,6 +225,7 @@ bool ContactTerm::refresh_at_convergence(const Eigen::VectorXd& x) {
   if (moved <= settings_.settle_fraction * smallest_radius_) return false;
   regenerate(x);
   ++regenerations_;
+  if (settings_.secant_restarts_at_refresh) iterations_ = 0;
   return true;
 }
 

@@ -46,6 +46,11 @@ struct ContactSettings {
   /// linear where Newton is quadratic, hence only once a solve has failed to converge quickly.
   /// The residual is the same either way.
   int secant_slip_after = -1;
+  /// The count of secant_slip_after starts again when the set is renewed at a converged iterate
+  /// (refresh_at_convergence): the renewed set is a new problem, begun close to its solution, where
+  /// Newton with the law's own tangent converges quadratically and the secant crawls (interlock-28,
+  /// column 1, pick 2, step 97: 125 iterations and a cut-back with the count kept, 23 without).
+  bool secant_restarts_at_refresh = false;
   double initial_penalty = 0;  ///< k before adaptation [N/m]; 0: 1e-3 E_min R_min
   /// Elements are regenerated at a Newton iteration only while the last correction moved some node
   /// by more than this fraction of the smallest radius (and always at the first iteration of a solve):
@@ -176,7 +181,7 @@ class ContactTerm final : public Term {
   double smallest_radius_ = 0;
   double regeneration_seconds_ = 0;
   int regenerations_ = 0;       // in the current Newton solve
-  int iterations_ = 0;          // Newton iterations of the current solve so far (secant_slip_after)
+  int iterations_ = 0;  // of the current solve (or since its last refresh) so far (secant_slip_after)
   double last_correction_ = 0;  // largest node displacement of the last Newton correction [m]
 };
 

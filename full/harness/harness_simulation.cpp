@@ -70,6 +70,7 @@ HarnessSimulation::HarnessSimulation(const HarnessCase& c, const HarnessLayout& 
                      .regularization_fraction = settings.regularization_fraction,
                      .slip_length_fraction = settings.friction_slip_fraction,
                      .secant_slip_after = settings.friction_secant_after,
+                     .secant_restarts_at_refresh = settings.friction_secant_restarts_at_refresh,
                      .initial_penalty = settings.initial_penalty,
                      .settle_fraction = settings.contact_settle_fraction,
                      .max_regenerations = settings.max_regenerations,

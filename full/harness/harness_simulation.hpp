@@ -124,6 +124,11 @@ struct HarnessRunSettings {
   /// ring flipped between slip one way and slip the other every iterate, the heddle swinging
   /// 0.13 mm along x. From the first iteration, the transition took 3 to 4 times the iterations.
   int friction_secant_after = 8;
+  /// ... counted again from a renewal of the contact set at a converged iterate
+  /// (ContactSettings::secant_restarts_at_refresh). Interlock-28's eight columns through pick 4:
+  /// 14,136 Newton iterations instead of 14,859, forces within 1.5 mN (docs/harness-model.md,
+  /// seventeenth session).
+  bool friction_secant_restarts_at_refresh = true;
   /// A step that still fails after its cut-backs is tried again from its start with each of these
   /// in turn until one converges (RunReport::retried_steps, StepRecord::retried); one that does not
   /// differ from the first try in what the model uses is skipped (the secant without friction; set

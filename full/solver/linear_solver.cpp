@@ -211,16 +211,20 @@ constexpr int kKrylovSwitch = 12;
 
 /// Iterative refinement of y for A y = b on the true residual: y += correction(b − A y) while each
 /// step at least halves ‖b − A y‖ and it is above kKrylovTolerance ‖b‖, at most kMaxRefinements
-/// times. `correct(r, d)` solves A d = r approximately and returns false when it fails.
+/// times. `apply_A(v, out)` sets out = A v; `correct(r, d)` solves A d = r approximately and returns
+/// false when it fails.
 template <class Correct>
-bool refine(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& y, Correct correct) {
-  Eigen::VectorXd residual = b - A * y;
+bool refine(const LinearOperator& apply_A, const Eigen::VectorXd& b, Eigen::VectorXd& y, Correct correct) {
+  Eigen::VectorXd Ay;
+  apply_A(y, Ay);
+  Eigen::VectorXd residual = b - Ay;
   double norm = residual.norm();
   for (int k = 0; k < kMaxRefinements && norm > kKrylovTolerance * b.norm(); ++k) {
     Eigen::VectorXd correction;
     if (!correct(residual, correction)) return false;
     const Eigen::VectorXd better = y + correction;
-    Eigen::VectorXd r2 = b - A * better;
+    apply_A(better, Ay);
+    Eigen::VectorXd r2 = b - Ay;
     if (!(r2.norm() < 0.5 * norm)) break;  // stagnated at round-off
     y = better, residual = std::move(r2), norm = residual.norm();
   }
@@ -263,10 +267,25 @@ struct SparseLinearSolver::Impl {
   const Matrix* unsymmetric = nullptr;  // A of the last unsymmetric factorization
   std::uint64_t unsymmetric_pattern = 0;
   Matrix sym;  // (A + Aᵀ)/2 on A's pattern
+  /// Aᵀ's values on A's pattern (when it is structurally symmetric), that is A by rows: A v is then
+  /// a gather over each row instead of a scatter over each column, about 3 times faster.
+  std::vector<double> by_rows;
   std::vector<int> mirror;
   std::uint64_t mirror_pattern = 0;
   ZeroPruner pruner;
   KluLU klu;
+
+  /// out = A v for the A of the last unsymmetric factorization.
+  void multiply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+    const Matrix& A = *unsymmetric;
+    if (by_rows.size() != static_cast<std::size_t>(A.nonZeros())) {
+      out.noalias() = A * v;
+      return;
+    }
+    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> rows(
+        A.rows(), A.cols(), A.nonZeros(), A.outerIndexPtr(), A.innerIndexPtr(), by_rows.data());
+    out.noalias() = rows * v;
+  }
 };
 
 SparseLinearSolver::SparseLinearSolver() : impl_(std::make_unique<Impl>()) {
@@ -298,11 +317,18 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
                          (unsymmetric_method_ == Unsymmetric::automatic && s.slow_krylov_seen);
     const bool use_gmres = unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part ||
                            (unsymmetric_method_ == Unsymmetric::automatic && !s.slow_krylov_seen);
+    s.by_rows.clear();
+    if (!s.mirror.empty()) {
+      const double* a = A.valuePtr();
+      s.by_rows.resize(s.mirror.size());
+      for (std::size_t k = 0; k < s.mirror.size(); ++k)
+        s.by_rows[k] = a[s.mirror[k]];
+    }
     if (use_gmres && !s.mirror.empty()) {
       const double* a = A.valuePtr();
       double* v = s.sym.valuePtr();
       for (std::size_t k = 0; k < s.mirror.size(); ++k)
-        v[k] = 0.5 * (a[k] + a[s.mirror[k]]);
+        v[k] = 0.5 * (a[k] + s.by_rows[k]);
       if (run(s.sym_ldlt, s.sym, s.sym_ready, s.sym_pattern)) {
         s.active = Method::ldlt_gmres;
         return true;
@@ -360,10 +386,7 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       // residual left at 1e-8 ‖b‖ doubled column 1's Newton iterations, while refining on to the
       // round-off level of a direct solve cost 2.5 times the Krylov iterations on two-heddles and
       // saved no Newton iteration (docs/benchmarks.md).
-      const Matrix& A = *s.unsymmetric;
-      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-        out.noalias() = A * v;
-      };
+      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { s.multiply(v, out); };
       const LinearOperator apply_Minv = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
         out = s.sym_ldlt.solve(v);
       };
@@ -373,7 +396,7 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       krylov_iterations += g.iterations;
       int solve_krylov = g.iterations;
       const bool converged =
-          g.converged && refine(A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
+          g.converged && refine(apply_A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
             g = gmres_right(apply_A, apply_Minv, r, d, gs);  // to the same relative tolerance
             krylov_iterations += g.iterations, solve_krylov += g.iterations;
             return true;
@@ -386,8 +409,8 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       // A pivoting LU is backward stable; refinement on the true residual, while each step at least
       // halves it, recovers what the pivot growth of a kept row order loses.
       y = b;
-      const bool ok =
-          s.klu.solve(y) && refine(*s.unsymmetric, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
+      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { s.multiply(v, out); };
+      const bool ok = s.klu.solve(y) && refine(apply_A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
             d = r;
             return s.klu.solve(d);
           });
