@@ -36,6 +36,7 @@ heddle_test_executable(heddle_full_tests
   full/test_friction_law.cpp
   full/test_contact_element.cpp
   full/test_contact_detection.cpp
+  full/test_contact_term.cpp
   full/test_harness_terms.cpp
   full/test_harness_checkpoint.cpp
   full/test_heddle_case.cpp

@@ -181,7 +181,7 @@ class ContactTerm final : public Term {
   double smallest_radius_ = 0;
   double regeneration_seconds_ = 0;
   int regenerations_ = 0;       // in the current Newton solve
-  int iterations_ = 0;  // of the current solve (or since its last refresh) so far (secant_slip_after)
+  int iterations_ = 0;          // of the current solve (or since its last refresh) so far (secant_slip_after)
   double last_correction_ = 0;  // largest node displacement of the last Newton correction [m]
 };
 

@@ -386,7 +386,9 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       // residual left at 1e-8 ‖b‖ doubled column 1's Newton iterations, while refining on to the
       // round-off level of a direct solve cost 2.5 times the Krylov iterations on two-heddles and
       // saved no Newton iteration (docs/benchmarks.md).
-      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { s.multiply(v, out); };
+      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        s.multiply(v, out);
+      };
       const LinearOperator apply_Minv = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
         out = s.sym_ldlt.solve(v);
       };
@@ -409,8 +411,11 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       // A pivoting LU is backward stable; refinement on the true residual, while each step at least
       // halves it, recovers what the pivot growth of a kept row order loses.
       y = b;
-      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) { s.multiply(v, out); };
-      const bool ok = s.klu.solve(y) && refine(apply_A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
+      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        s.multiply(v, out);
+      };
+      const bool ok =
+          s.klu.solve(y) && refine(apply_A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
             d = r;
             return s.klu.solve(d);
           });
