@@ -4,28 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include "full/contact/contact_term.hpp"
-#include "full/solver/block_sparsity.hpp"
+#include "tests/full/dense_tangent.hpp"
 
 using namespace heddle::full;
-
-namespace {
-
-Eigen::MatrixXd dense_tangent(const ContactTerm& t, int n_nodes, const Eigen::VectorXd& x) {
-  CouplingGraph g(n_nodes);
-  t.declare_coupling(g);
-  for (int n = 0; n < n_nodes; ++n) {
-    const int one[1] = {n};
-    g.add_clique(one);
-  }
-  BlockSparsity pattern(g);
-  Eigen::SparseMatrix<double> K = pattern.make_matrix();
-  TangentScatter scatter(pattern, K);
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(x.size());
-  t.assemble(x, 1, r, &scatter);
-  return Eigen::MatrixXd(K);
-}
-
-}  // namespace
+using heddle::test::dense_tangent;
 
 TEST_CASE("friction's secant count starts again when the set is renewed at a converged iterate",
           "[full][contact]") {

@@ -6,8 +6,10 @@
 #include "full/model/beam_term.hpp"
 #include "full/model/loads.hpp"
 #include "full/solver/block_sparsity.hpp"
+#include "tests/full/dense_tangent.hpp"
 
 using namespace heddle::full;
+using heddle::test::dense_tangent;
 
 namespace {
 
@@ -22,21 +24,6 @@ struct JunctionFixture {
     strut = model.add_straight_beam("strut", {0, 0, 0}, {0, 0.002, -0.0035}, {1, 0, 0}, 1, p);
   }
 };
-
-Eigen::MatrixXd dense_tangent(const Term& t, int n_nodes, const Eigen::VectorXd& x) {
-  CouplingGraph g(n_nodes);
-  t.declare_coupling(g);
-  for (int n = 0; n < n_nodes; ++n) {
-    const int one[1] = {n};
-    g.add_clique(one);
-  }
-  BlockSparsity pattern(g);
-  Eigen::SparseMatrix<double> K = pattern.make_matrix();
-  TangentScatter scatter(pattern, K);
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(x.size());
-  t.assemble(x, 1, r, &scatter);
-  return Eigen::MatrixXd(K);
-}
 
 Eigen::VectorXd residual(const Term& t, const Eigen::VectorXd& x, double lambda = 1) {
   Eigen::VectorXd r = Eigen::VectorXd::Zero(x.size());
