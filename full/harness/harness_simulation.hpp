@@ -146,10 +146,14 @@ struct HarnessRunSettings {
   /// Then two stabilized retries (StabilizationTerm, c = 1 and 10 N/m; each step's largest drag is
   /// reported): column 1 at pick 15, step 79 converged at 1 N/m (drag 8.5e-5 N), column 4 at pick
   /// 34, step 83 only at 10 N/m (drag 7.4e-3 N; docs/harness-model.md, thirteenth session).
+  /// The one without a limit on regenerations comes first (since the seventeenth session; it was
+  /// third): on the whole card it is the one that most often converges, and columns 1 and 3 to pick
+  /// 10 then take 6,684 and 6,654 Newton iterations instead of 7,494 and 7,464, with the same
+  /// efforts.csv to the last digit (docs/harness-model.md, seventeenth session).
   std::array<SolveStrategy, 6> retry_strategies = {
-      {{.friction_secant_after = -1, .max_regenerations = 8},
+      {{.friction_secant_after = 8, .max_regenerations = 0},
+       {.friction_secant_after = -1, .max_regenerations = 8},
        {.friction_secant_after = 8, .max_regenerations = 16},
-       {.friction_secant_after = 8, .max_regenerations = 0},
        {.friction_secant_after = 8,
         .max_regenerations = 8,
         .damping_after = 10,
