@@ -268,7 +268,8 @@ struct SparseLinearSolver::Impl {
   std::uint64_t unsymmetric_pattern = 0;
   Matrix sym;  // (A + Aᵀ)/2 on A's pattern
   /// Aᵀ's values on A's pattern (when it is structurally symmetric), that is A by rows: A v is then
-  /// a gather over each row instead of a scatter over each column, about 3 times faster.
+  /// a gather over each row instead of a scatter over each column (4 % of the solves' time on
+  /// interlock-28's column 4, docs/harness-model.md, seventeenth session).
   std::vector<double> by_rows;
   std::vector<int> mirror;
   std::uint64_t mirror_pattern = 0;
