@@ -107,6 +107,18 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
   timings_.assembly_seconds += seconds_since(t0);
 }
 
+double NewtonSolver::scaled_increment(const Eigen::VectorXd& dx) const {
+  const double L = problem_.length_scale();
+  double inc = 0;
+  for (int i = 0; i < dx.size(); i += kBlock) {
+    for (int c = 0; c < 3; ++c)
+      inc = std::max(inc, std::abs(dx[i + c]) / L);
+    for (int c = 3; c < kBlock; ++c)
+      inc = std::max(inc, std::abs(dx[i + c]));
+  }
+  return inc;
+}
+
 double NewtonSolver::free_norm(const Eigen::VectorXd& r) const {
   double s = 0;
   for (int i = 0; i < r.size(); ++i)
@@ -143,10 +155,15 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
     t->newton_begin(converged && converged->size() == x.size() ? *converged : x);
   problem_.apply_prescribed(x, lambda);
   const bool symmetric = problem_.symmetric();
-  const double L = problem_.length_scale();
   Eigen::VectorXd r, x_prev, dx;
   double first_norm = -1, prev_norm = -1, alpha = 1, inc = 0;
-  double last_increment = std::numeric_limits<double>::infinity();
+  // A solve that starts within the increment tolerance of the converged state it comes from (a
+  // warp column whose heddles rest during a pick, the prescribed DOFs and the predictor unmoved)
+  // has had its increment test passed there: when its residual passes too, it is converged with
+  // no iteration. Otherwise the increment test waits for the first correction.
+  double last_increment = converged && converged->size() == x.size()
+                              ? scaled_increment(x - *converged)
+                              : std::numeric_limits<double>::infinity();
   int halvings = 0;
   int refreshes = 0;       // terms renewed at a converged iterate (refresh_at_convergence)
   Eigen::VectorXd x_best;  // the smallest-residual iterate, for relaxed acceptance
@@ -237,13 +254,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
       res.status = NewtonStatus::singular;
       return res;
     }
-    inc = 0;
-    for (int i = 0; i < dx.size(); i += kBlock) {
-      for (int c = 0; c < 3; ++c)
-        inc = std::max(inc, std::abs(dx[i + c]) / L);
-      for (int c = 3; c < kBlock; ++c)
-        inc = std::max(inc, std::abs(dx[i + c]));
-    }
+    inc = scaled_increment(dx);
     alpha = 1;
     if (settings_.max_correction > 0) {
       // No node moves farther than max_correction in one iteration (contact: a soft yarn that loses

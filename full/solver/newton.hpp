@@ -106,6 +106,8 @@ class NewtonSolver {
   /// status but converged, x holds the last finite iterate; the caller decides what to keep.
   /// `converged`: the last converged state when x is a predictor away from it; the terms begin the
   /// solve there (friction's slip and the beams' mixed stresses are measured from it), not at x.
+  /// The distance from it to x (prescribed DOFs set) counts as the last increment, so a solve that
+  /// starts there with its residual within the criterion is converged after 0 iterations.
   NewtonResult solve(Eigen::VectorXd& x, double lambda, const Eigen::VectorXd* converged = nullptr);
 
   /// Tells every term that a load step converged at x (friction history, penalties).
@@ -130,6 +132,8 @@ class NewtonSolver {
   /// Assembles R (all DOFs) and K with prescribed rows/columns replaced by identity.
   void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r, bool with_tangent);
   double free_norm(const Eigen::VectorXd& r) const;
+  /// ‖dx‖∞ with positions divided by the problem's length scale (the increment test's measure).
+  double scaled_increment(const Eigen::VectorXd& dx) const;
   /// At the iteration limit: x = x_best and converged (relaxed) if its residual, evaluated again,
   /// is within relaxed_acceptance · criterion; otherwise nothing changes.
   void accept_relaxed(Eigen::VectorXd& x, const Eigen::VectorXd& x_best, double lambda, double criterion,

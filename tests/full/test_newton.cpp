@@ -352,3 +352,30 @@ TEST_CASE("damped corrections end the limit cycle that full ones circle", "[full
     }
   }
 }
+
+TEST_CASE("a solve that starts at its converged state takes no iteration, one moved from it does",
+          "[full][newton]") {
+  // The spring k (x − λ) with k = 10: converged at λ = 0.5 at x = 0.5. Solved again at λ = 0.5 from
+  // that state, the residual and the increment tests hold before any correction. From the state
+  // moved by 1e-3 (the predictor of a moving step), or without the converged state to measure
+  // from, it does not: one correction, which lands the linear spring on its solution (residual 0,
+  // at the round-off floor, where the increment test is waived).
+  RecordsBegin spring;
+  StaticProblem problem = scalar_problem(spring);
+  NewtonSolver newton(problem);
+  Eigen::VectorXd converged = Eigen::VectorXd::Zero(9);
+  converged[0] = 0.5;
+  for (const double shift : {0.0, 1e-3}) {
+    Eigen::VectorXd x = converged;
+    x[0] += shift;
+    const NewtonResult res = newton.solve(x, 0.5, &converged);
+    INFO("shift " << shift);
+    REQUIRE(res.status == NewtonStatus::converged);
+    CHECK(x[0] == Approx(0.5).epsilon(1e-12));
+    CHECK(res.iterations == (shift == 0 ? 0 : 1));
+  }
+  Eigen::VectorXd x = converged;
+  const NewtonResult res = newton.solve(x, 0.5);
+  REQUIRE(res.status == NewtonStatus::converged);
+  CHECK(res.iterations == 1);
+}
