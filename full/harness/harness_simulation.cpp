@@ -282,6 +282,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
       const SolveStrategy& retry = *retries[k];
       contact_->set_strategy(retry.friction_secant_after, retry.max_regenerations);
       NewtonSettings& ns = newton.settings();
+      ns.stagnation_window = retry.stagnation_window;
       if (retry.damping_after >= 0) ns.damping_after = retry.damping_after, ns.damping = retry.damping;
       if (retry.max_iterations > 0) ns.max_iterations = retry.max_iterations;
       stabilization.set_coefficient(retry.stabilization);

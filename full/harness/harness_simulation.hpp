@@ -53,6 +53,9 @@ struct SolveStrategy {
   int max_iterations = 0;
   /// StabilizationTerm's c [N/m] (0: none): a drag against each free node's motion over the solve.
   double stabilization = 0;
+  /// NewtonSettings::stagnation_window (0: each solve runs to its iteration limit, as the retries
+  /// do: the one that converges often creeps, at 39 iterations on column 1, pick 10, step 59).
+  int stagnation_window = 0;
 };
 
 struct HarnessRunSettings {
@@ -64,10 +67,17 @@ struct HarnessRunSettings {
   /// accepted at its best iterate and counted in RunReport::relaxed_solves. 40 iterations: once the
   /// friction secant is on (friction_secant_after) a solve converges linearly, and 25 left some
   /// just above the relaxed level, to be finished by the next step (measured on column 8).
+  /// A first try's solve that has not halved its smallest residual in 15 iterations stops there
+  /// (NewtonSettings::stagnation_window; the retries run to the limit, SolveStrategy): where a
+  /// contact set circles at a few 0.01 N it would not converge by its 40th either. Columns 1 and 3
+  /// to pick 10: 5,924 and 6,869 Newton iterations instead of 6,529 and 7,759, forces within 1.4 mN
+  /// (with a window of 10: 6,061 and 6,504, but 17 cut-backs instead of 13 on column 1; 20: 6,122
+  /// and 7,097; 30: 6,469 and 7,677; docs/harness-model.md, eighteenth session).
   NewtonSettings newton{.max_iterations = 40,
                         .residual_tolerance = 1e-5,
                         .increment_tolerance = 1e-8,
-                        .relaxed_acceptance = 10};
+                        .relaxed_acceptance = 10,
+                        .stagnation_window = 15};
   int settle_steps = 4;           ///< load-ramp steps on the starting configuration
   int max_cutbacks_per_step = 8;  ///< sub-step halvings before a step is given up
   /// ... or this many failed sub-steps in a row once a sub-step of the step has converged, and the

@@ -19,6 +19,8 @@ const char* to_string(NewtonStatus s) {
       return "converged";
     case NewtonStatus::max_iterations:
       return "not converged (iteration limit)";
+    case NewtonStatus::stagnated:
+      return "not converged (no progress)";
     case NewtonStatus::diverged:
       return "diverged";
     case NewtonStatus::singular:
@@ -119,6 +121,15 @@ double NewtonSolver::scaled_increment(const Eigen::VectorXd& dx) const {
   return inc;
 }
 
+bool NewtonSolver::stagnated(const std::vector<double>& history, std::size_t from) const {
+  const int w = settings_.stagnation_window;
+  if (w <= 0 || history.size() <= from + w) return false;
+  const double recent = *std::min_element(history.end() - w, history.end());
+  const double before =
+      *std::min_element(history.begin() + static_cast<std::ptrdiff_t>(from), history.end() - w);
+  return !(recent < settings_.stagnation_factor * before);
+}
+
 double NewtonSolver::free_norm(const Eigen::VectorXd& r) const {
   double s = 0;
   for (int i = 0; i < r.size(); ++i)
@@ -165,8 +176,9 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
                               ? scaled_increment(x - *converged)
                               : std::numeric_limits<double>::infinity();
   int halvings = 0;
-  int refreshes = 0;       // terms renewed at a converged iterate (refresh_at_convergence)
-  Eigen::VectorXd x_best;  // the smallest-residual iterate, for relaxed acceptance
+  int refreshes = 0;              // terms renewed at a converged iterate (refresh_at_convergence)
+  std::size_t progress_from = 0;  // where the stagnation test's history starts (the last refresh)
+  Eigen::VectorXd x_best;         // the smallest-residual iterate, for relaxed acceptance
   double best_norm = std::numeric_limits<double>::infinity();
 
   for (int iter = 0;; ++iter) {
@@ -227,7 +239,8 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
         return res;
       }
       ++refreshes;
-      res.residual_history.pop_back();  // x is tested again at the top, with the renewed terms
+      res.residual_history.pop_back();              // x is tested again at the top, with the renewed terms
+      progress_from = res.residual_history.size();  // a new problem: progress counts from here
       continue;
     }
     if (res.iterations > 0 &&
@@ -236,8 +249,9 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
       return res;
     }
     if (settings_.relaxed_acceptance > 0 && norm < best_norm) best_norm = norm, x_best = x;
-    if (res.iterations >= settings_.max_iterations) {
-      res.status = NewtonStatus::max_iterations;
+    const bool at_limit = res.iterations >= settings_.max_iterations;
+    if (at_limit || stagnated(res.residual_history, progress_from)) {
+      res.status = at_limit ? NewtonStatus::max_iterations : NewtonStatus::stagnated;
       if (best_norm <= settings_.relaxed_acceptance * criterion)
         accept_relaxed(x, x_best, lambda, criterion, res);
       return res;

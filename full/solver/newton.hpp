@@ -69,6 +69,13 @@ struct NewtonSettings {
   /// (docs/harness-model.md, twelfth session).
   int damping_after = -1;
   double damping = 1;
+  /// A solve whose smallest residual over its last `stagnation_window` iterations is not below
+  /// `stagnation_factor` times the smallest before them stops there (0: never), as at the
+  /// iteration limit, relaxed acceptance included: a contact set circling at a fixed residual does
+  /// not come down by going on, and its remaining iterations are better spent on a cut-back
+  /// (docs/harness-model.md, eighteenth session).
+  int stagnation_window = 0;
+  double stagnation_factor = 0.5;
   int line_search_steps = 6;  ///< halvings tried when a correction gives a non-finite residual
   /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving
@@ -79,7 +86,7 @@ struct NewtonSettings {
   std::function<void(int iteration, const Eigen::VectorXd& x, const Eigen::VectorXd& r)> trace = {};
 };
 
-enum class NewtonStatus { converged, max_iterations, diverged, singular };
+enum class NewtonStatus { converged, max_iterations, stagnated, diverged, singular };
 const char* to_string(NewtonStatus s);
 
 struct NewtonResult {
@@ -132,6 +139,9 @@ class NewtonSolver {
   /// Assembles R (all DOFs) and K with prescribed rows/columns replaced by identity.
   void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r, bool with_tangent);
   double free_norm(const Eigen::VectorXd& r) const;
+  /// NewtonSettings::stagnation_window: no progress by stagnation_factor over the last window of
+  /// history[from, end).
+  bool stagnated(const std::vector<double>& history, std::size_t from) const;
   /// ‖dx‖∞ with positions divided by the problem's length scale (the increment test's measure).
   double scaled_increment(const Eigen::VectorXd& dx) const;
   /// At the iteration limit: x = x_best and converged (relaxed) if its residual, evaluated again,

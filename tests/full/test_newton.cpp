@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "full/model/beam_model.hpp"
@@ -378,4 +379,37 @@ TEST_CASE("a solve that starts at its converged state takes no iteration, one mo
   const NewtonResult res = newton.solve(x, 0.5);
   REQUIRE(res.status == NewtonStatus::converged);
   CHECK(res.iterations == 1);
+}
+
+TEST_CASE("a solve that makes no progress over the stagnation window stops there, one that does goes on",
+          "[full][newton]") {
+  // KinkedSpring: full Newton circles between −u and u, the residuals alternating 2 √u and √u. With
+  // a window of 5 and a factor of 0.4 the smallest of the last 5 (√u) is not below 0.4 times the
+  // first (0.8 √u): the solve stops once it has 6 residuals, after 5 corrections, instead of at the
+  // 40-iteration limit. Damped by 0.3, the residual falls by √0.4 per correction (0.1 over 5): the
+  // window does not stop it, and it converges after the same 18 corrections as without it (the
+  // test above).
+  KinkedSpring spring;
+  StaticProblem problem = scalar_problem(spring);
+  const double u = 1e-4;
+  for (const double damping : {1.0, 0.3}) {
+    NewtonSolver newton(problem, {.max_iterations = 40,
+                                  .residual_tolerance = 1e-3,
+                                  .damping_after = 2,
+                                  .damping = damping,
+                                  .stagnation_window = 5,
+                                  .stagnation_factor = 0.4});
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+    x[0] = -u;
+    const NewtonResult r = newton.solve(x, 1);
+    INFO("damping " << damping);
+    if (damping == 1.0) {
+      CHECK(r.status == NewtonStatus::stagnated);
+      CHECK(r.iterations == 5);
+      CHECK(std::string(to_string(r.status)) == "not converged (no progress)");
+    } else {
+      REQUIRE(r.status == NewtonStatus::converged);
+      CHECK(r.iterations == 18);
+    }
+  }
 }
