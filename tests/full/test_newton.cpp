@@ -329,29 +329,44 @@ TEST_CASE("a fixed force scale replaces the first residual in the convergence te
   }
 }
 
-TEST_CASE("damped corrections end the limit cycle that full ones circle", "[full][newton]") {
+TEST_CASE("damped corrections end the limit cycle that full ones circle, and a stagnation window stops it",
+          "[full][newton]") {
   // KinkedSpring again: full Newton maps x to −x. Damped by α from the second correction on,
   // x → x − 2 α x = 0.4 x for α = 0.3: from x = −u, two full corrections bring x back to −u, then
   // x_j = −0.4^j u, with the residual 2 √|x_j|. The test 1e-3 F_ref = 2e-3 √u first holds at
   // 0.4^j <= 1e-6, j = 16: 18 corrections.
+  // With a stagnation window of 5 and a factor of 0.4: undamped, the residuals alternate 2 √u and
+  // √u, the smallest of the last 5 (√u) is not below 0.4 times the first (0.8 √u), and the solve
+  // stops once it has 6 residuals, after 5 corrections, instead of at the 40-iteration limit.
+  // Damped, the residual falls by √0.4 per correction (0.1 over 5): the window does not stop it,
+  // and it converges after the same 18 corrections.
   KinkedSpring spring;
   StaticProblem problem = scalar_problem(spring);
   const double u = 1e-4;
-  for (const double damping : {1.0, 0.3}) {
-    NewtonSolver newton(
-        problem, {.max_iterations = 40, .residual_tolerance = 1e-3, .damping_after = 2, .damping = damping});
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
-    x[0] = -u;
-    const NewtonResult r = newton.solve(x, 1);
-    INFO("damping " << damping);
-    if (damping == 1.0) {
-      CHECK(r.status == NewtonStatus::max_iterations);
-    } else {
-      REQUIRE(r.status == NewtonStatus::converged);
-      CHECK(r.iterations == 18);
-      CHECK(x[0] == Approx(-std::pow(0.4, 16) * u).epsilon(1e-9));
+  for (const int window : {0, 5})
+    for (const double damping : {1.0, 0.3}) {
+      NewtonSolver newton(problem, {.max_iterations = 40,
+                                    .residual_tolerance = 1e-3,
+                                    .damping_after = 2,
+                                    .damping = damping,
+                                    .stagnation_window = window,
+                                    .stagnation_factor = 0.4});
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+      x[0] = -u;
+      const NewtonResult r = newton.solve(x, 1);
+      INFO("damping " << damping << ", stagnation window " << window);
+      if (damping == 1.0 && window == 0) {
+        CHECK(r.status == NewtonStatus::max_iterations);
+      } else if (damping == 1.0) {
+        CHECK(r.status == NewtonStatus::stagnated);
+        CHECK(r.iterations == 5);
+        CHECK(std::string(to_string(r.status)) == "not converged (no progress)");
+      } else {
+        REQUIRE(r.status == NewtonStatus::converged);
+        CHECK(r.iterations == 18);
+        CHECK(x[0] == Approx(-std::pow(0.4, 16) * u).epsilon(1e-9));
+      }
     }
-  }
 }
 
 TEST_CASE("a solve that starts at its converged state takes no iteration, one moved from it does",
@@ -379,37 +394,4 @@ TEST_CASE("a solve that starts at its converged state takes no iteration, one mo
   const NewtonResult res = newton.solve(x, 0.5);
   REQUIRE(res.status == NewtonStatus::converged);
   CHECK(res.iterations == 1);
-}
-
-TEST_CASE("a solve that makes no progress over the stagnation window stops there, one that does goes on",
-          "[full][newton]") {
-  // KinkedSpring: full Newton circles between −u and u, the residuals alternating 2 √u and √u. With
-  // a window of 5 and a factor of 0.4 the smallest of the last 5 (√u) is not below 0.4 times the
-  // first (0.8 √u): the solve stops once it has 6 residuals, after 5 corrections, instead of at the
-  // 40-iteration limit. Damped by 0.3, the residual falls by √0.4 per correction (0.1 over 5): the
-  // window does not stop it, and it converges after the same 18 corrections as without it (the
-  // test above).
-  KinkedSpring spring;
-  StaticProblem problem = scalar_problem(spring);
-  const double u = 1e-4;
-  for (const double damping : {1.0, 0.3}) {
-    NewtonSolver newton(problem, {.max_iterations = 40,
-                                  .residual_tolerance = 1e-3,
-                                  .damping_after = 2,
-                                  .damping = damping,
-                                  .stagnation_window = 5,
-                                  .stagnation_factor = 0.4});
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
-    x[0] = -u;
-    const NewtonResult r = newton.solve(x, 1);
-    INFO("damping " << damping);
-    if (damping == 1.0) {
-      CHECK(r.status == NewtonStatus::stagnated);
-      CHECK(r.iterations == 5);
-      CHECK(std::string(to_string(r.status)) == "not converged (no progress)");
-    } else {
-      REQUIRE(r.status == NewtonStatus::converged);
-      CHECK(r.iterations == 18);
-    }
-  }
 }
