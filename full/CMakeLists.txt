@@ -9,6 +9,7 @@ add_library(heddle_full
   model/loads.cpp
   solver/block_sparsity.cpp
   solver/gmres.cpp
+  solver/block_lu.cpp
   solver/linear_solver.cpp
   solver/static_problem.cpp
   solver/newton.cpp

@@ -27,6 +27,7 @@ heddle_test_executable(heddle_full_tests
   full/test_block_sparsity.cpp
   full/test_loads.cpp
   full/test_gmres.cpp
+  full/test_block_lu.cpp
   full/test_linear_solver.cpp
   full/test_newton.cpp
   full/test_elastica.cpp

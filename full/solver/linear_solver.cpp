@@ -7,6 +7,7 @@
 #include <chrono>
 #include <limits>
 
+#include "full/solver/block_lu.hpp"
 #include "full/solver/gmres.hpp"
 #include "src/core/stopwatch.hpp"
 
@@ -203,18 +204,18 @@ class KluLU {
 constexpr int kMaxKrylov = 40;              // GMRES iterations (no restart) before the LU fallback
 constexpr double kKrylovTolerance = 1e-10;  // on ‖b − A y‖ / ‖b‖, per GMRES cycle
 constexpr int kMaxRefinements = 3;          // refinement steps on the true residual
-/// Unsymmetric::automatic: after a GMRES solve of more Krylov iterations than this, the rest of the
-/// Newton solve factorizes with KLU. At interlock-28's 8,280 DOFs one Krylov iteration (an LDLᵀ
-/// solve, a product with A, the orthogonalization) costs about 0.45 ms and a KLU factorization about
-/// 5 ms more than the LDLᵀ of the symmetric part (docs/benchmarks.md).
-constexpr int kKrylovSwitch = 12;
-
+/// A block LU solve, refined, is accepted when ‖b − A y‖ <= kBlockTolerance ‖b‖. A pivoting LU
+/// (KLU) ends at 4e-10 ‖b‖ (median) to 3e-8 ‖b‖ (largest) on interlock-28's column 4 to pick 4, and
+/// the block LU at the same levels on the same matrices (measured, docs/benchmarks.md); a diagonal
+/// block that lost its pivots leaves orders of magnitude more.
+constexpr double kBlockTolerance = 1e-6;
 /// Iterative refinement of y for A y = b on the true residual: y += correction(b − A y) while each
 /// step at least halves ‖b − A y‖ and it is above kKrylovTolerance ‖b‖, at most kMaxRefinements
 /// times. `apply_A(v, out)` sets out = A v; `correct(r, d)` solves A d = r approximately and returns
-/// false when it fails.
+/// false when it fails. `final_norm`, when given, receives ‖b − A y‖ of the y returned.
 template <class Correct>
-bool refine(const LinearOperator& apply_A, const Eigen::VectorXd& b, Eigen::VectorXd& y, Correct correct) {
+bool refine(const LinearOperator& apply_A, const Eigen::VectorXd& b, Eigen::VectorXd& y, Correct correct,
+            double* final_norm = nullptr) {
   Eigen::VectorXd Ay;
   apply_A(y, Ay);
   Eigen::VectorXd residual = b - Ay;
@@ -228,6 +229,7 @@ bool refine(const LinearOperator& apply_A, const Eigen::VectorXd& b, Eigen::Vect
     if (!(r2.norm() < 0.5 * norm)) break;  // stagnated at round-off
     y = better, residual = std::move(r2), norm = residual.norm();
   }
+  if (final_norm) *final_norm = norm;
   return true;
 }
 
@@ -252,7 +254,7 @@ bool factor(Solver& solver, const Matrix& M, bool& ready, std::uint64_t& pattern
 }
 }  // namespace
 
-enum class Method { none, llt, ldlt, ldlt_gmres, klu, lu };
+enum class Method { none, llt, ldlt, ldlt_gmres, block_lu, klu, lu };
 
 struct SparseLinearSolver::Impl {
   Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> llt;
@@ -261,8 +263,7 @@ struct SparseLinearSolver::Impl {
   Eigen::UmfPackLU<Matrix> lu;
   std::uint64_t llt_pattern = 0, ldlt_pattern = 0, sym_pattern = 0, lu_pattern = 0;
   bool llt_ready = false, ldlt_ready = false, sym_ready = false, lu_ready = false;
-  bool indefinite_seen = false;   // once LLᵀ failed for this pattern, go straight to LDLᵀ
-  bool slow_krylov_seen = false;  // a GMRES solve took more than kKrylovSwitch iterations
+  bool indefinite_seen = false;  // once LLᵀ failed for this pattern, go straight to LDLᵀ
   Method active = Method::none;
   const Matrix* unsymmetric = nullptr;  // A of the last unsymmetric factorization
   std::uint64_t unsymmetric_pattern = 0;
@@ -274,6 +275,9 @@ struct SparseLinearSolver::Impl {
   std::vector<int> mirror;
   std::uint64_t mirror_pattern = 0;
   ZeroPruner pruner;
+  BlockLU block;
+  std::uint64_t block_pattern = 0;
+  bool block_ready = false;
   KluLU klu;
 
   /// out = A v for the A of the last unsymmetric factorization.
@@ -314,10 +318,10 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
       s.mirror_pattern = fingerprint;
       if (!s.mirror.empty()) s.sym = A;  // takes the pattern
     }
-    const bool use_klu = unsymmetric_method_ == Unsymmetric::klu ||
-                         (unsymmetric_method_ == Unsymmetric::automatic && s.slow_krylov_seen);
-    const bool use_gmres = unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part ||
-                           (unsymmetric_method_ == Unsymmetric::automatic && !s.slow_krylov_seen);
+    const bool use_block = unsymmetric_method_ == Unsymmetric::automatic && BlockLU::applicable(A);
+    const bool use_klu =
+        unsymmetric_method_ == Unsymmetric::klu || unsymmetric_method_ == Unsymmetric::automatic;
+    const bool use_gmres = unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part;
     s.by_rows.clear();
     if (!s.mirror.empty()) {
       const double* a = A.valuePtr();
@@ -334,6 +338,24 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
         s.active = Method::ldlt_gmres;
         return true;
       }
+    }
+    if (use_block) {
+      if (!s.block_ready || s.block_pattern != fingerprint) {
+        const auto t0 = Clock::now();
+        s.block.analyze(A);
+        analyze_seconds += seconds_since(t0);
+        ++analyses;
+        s.block_ready = true, s.block_pattern = fingerprint;
+      }
+      const auto t0 = Clock::now();
+      const bool ok = s.block.factorize(A);
+      factorize_seconds += seconds_since(t0);
+      ++factorizations;
+      if (ok) {
+        s.active = Method::block_lu;
+        return true;
+      }
+      ++lu_fallbacks;  // a diagonal block of the Schur complement is singular: KLU pivots across blocks
     }
     if (use_klu && s.klu.factorize(A, fingerprint, *this)) {
       s.active = Method::klu;
@@ -397,16 +419,38 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       y = Eigen::VectorXd::Zero(b.size());
       GmresResult g = gmres_right(apply_A, apply_Minv, b, y, gs);
       krylov_iterations += g.iterations;
-      int solve_krylov = g.iterations;
       const bool converged =
           g.converged && refine(apply_A, b, y, [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
             g = gmres_right(apply_A, apply_Minv, r, d, gs);  // to the same relative tolerance
-            krylov_iterations += g.iterations, solve_krylov += g.iterations;
+            krylov_iterations += g.iterations;
             return true;
           });
-      if (solve_krylov > kKrylovSwitch) s.slow_krylov_seen = true;
       if (converged && y.allFinite()) break;
       return solve_by_umfpack();
+    }
+    case Method::block_lu: {
+      // No pivoting between blocks: refinement on the true residual, while each step at least
+      // halves it, recovers what a poor diagonal block loses; where that is not enough, KLU.
+      y = b;
+      s.block.solve(y);
+      const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        s.multiply(v, out);
+      };
+      double residual = std::numeric_limits<double>::infinity();
+      const bool ok = y.allFinite() && refine(
+                                           apply_A, b, y,
+                                           [&](const Eigen::VectorXd& r, Eigen::VectorXd& d) {
+                                             d = r;
+                                             s.block.solve(d);
+                                             return true;
+                                           },
+                                           &residual);
+      if (ok && y.allFinite() && residual <= kBlockTolerance * b.norm()) break;
+      ++lu_fallbacks;
+      solve_seconds += seconds_since(t0);
+      if (!s.klu.factorize(*s.unsymmetric, s.unsymmetric_pattern, *this)) return solve_by_umfpack();
+      s.active = Method::klu;
+      return solve(b);
     }
     case Method::klu: {
       // A pivoting LU is backward stable; refinement on the true residual, while each step at least
@@ -436,7 +480,6 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
 
 void SparseLinearSolver::forget_failures() {
   impl_->indefinite_seen = false;
-  impl_->slow_krylov_seen = false;
   impl_->klu.restart();
   impl_->pruner.restart();
 }
@@ -449,6 +492,8 @@ const char* SparseLinearSolver::method() const {
       return "CHOLMOD simplicial LDLt";
     case Method::ldlt_gmres:
       return "GMRES preconditioned by CHOLMOD LDLt of the symmetric part";
+    case Method::block_lu:
+      return "block LU";
     case Method::klu:
       return "KLU LU";
     case Method::lu:

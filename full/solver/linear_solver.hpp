@@ -5,17 +5,22 @@
 /// Symmetric tangents (no friction): CHOLMOD supernodal LLᵀ, with a fallback to simplicial LDLᵀ
 /// when the tangent is indefinite.
 ///
-/// Unsymmetric tangents (sliding friction): K = S + W with S = (K + Kᵀ)/2. The skew part W is tiny
+/// Unsymmetric tangents (sliding friction), Unsymmetric::automatic (the default): a block LU on the
+/// 9 × 9 node blocks (block_lu.hpp: AMD on the node graph, fixed-size dense block kernels, pivoting
+/// within the diagonal blocks only), refined on the true residual. Where a diagonal block cannot be
+/// pivoted within itself, or refinement leaves the residual above 1e-6 ‖b‖, KLU (a scalar sparse LU
+/// that pivots across blocks) takes over for that solve, and UMFPACK when KLU fails too
+/// (lu_fallbacks counts both). On interlock-28's 8,280-DOF column tangents the block LU factorizes
+/// in 1.5 ms where KLU takes 3.6 to 5.5 ms (refactorization with a kept row order) and CHOLMOD's
+/// LDLᵀ of the symmetric part 4.4 ms (docs/benchmarks.md, nineteenth session).
+///
+/// Unsymmetric::gmres_on_symmetric_part: K = S + W with S = (K + Kᵀ)/2. The skew part W is tiny
 /// against the stiff parts (measured ‖W‖/‖K‖ ≈ 4e-7 on the single-heddle tangent) but not against
 /// the yarn's soft modes, so S alone is not a good Newton tangent (plain iterative refinement with
-/// S⁻¹ diverges there). We factorize S with CHOLMOD LDLᵀ and solve K y = b with GMRES preconditioned
-/// by S⁻¹ (on the right, so that it stops on the true residual; gmres.hpp), which converges in a
-/// handful of iterations (a low-rank perturbation of the identity) while few contacts slide: whole
-/// tiny-heddle runs take 0.27 of the time they take with UMFPACK, with the same iterations. Where
-/// many slide (a warp column of interlock-28) GMRES takes 17 to 25 iterations per solve, and a KLU LU
-/// of K is cheaper: Unsymmetric::automatic, the default, starts every Newton solve (forget_failures)
-/// with GMRES and switches to KLU for the rest of that solve after a GMRES solve of more than 12
-/// iterations. UMFPACK LU of K is the fallback when neither works (docs/benchmarks.md).
+/// S⁻¹ diverges there). S is factorized with CHOLMOD LDLᵀ and K y = b solved with GMRES
+/// preconditioned by S⁻¹ (on the right, so that it stops on the true residual; gmres.hpp), which
+/// converges in a handful of iterations while few contacts slide, and in 17 to 25 where many do.
+/// Unsymmetric::klu and ::umfpack use that LU alone.
 ///
 /// Before factorizing, entries stored as zero together with their mirror are dropped (the pattern
 /// holds the blocks of every contact element, and an open contact's are zero): on interlock-28's
@@ -63,7 +68,8 @@ class SparseLinearSolver {
   int analyses = 0;
   int factorizations = 0;
   int krylov_iterations = 0;  ///< GMRES iterations over all unsymmetric solves
-  int lu_fallbacks = 0;       ///< unsymmetric solves that GMRES or KLU did not finish (UMFPACK then)
+  int lu_fallbacks = 0;       ///< unsymmetric factorizations or solves that the block LU, GMRES or KLU
+                              ///< did not finish (KLU, or UMFPACK, then)
 
  private:
   struct Impl;

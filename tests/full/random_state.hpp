@@ -12,12 +12,15 @@ inline std::mt19937& rng() {
   return g;
 }
 
-inline double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng()); }
+inline double uniform(double a, double b) {
+  return std::uniform_real_distribution<double>(a, b)(rng());
+}
 
 template <int N>
 Eigen::Matrix<double, N, 1> random_vector(int n = N, double amplitude = 1) {
   Eigen::Matrix<double, N, 1> v(n);
-  for (int i = 0; i < n; ++i) v[i] = uniform(-amplitude, amplitude);
+  for (int i = 0; i < n; ++i)
+    v[i] = uniform(-amplitude, amplitude);
   return v;
 }
 

@@ -15,7 +15,8 @@ const std::filesystem::path kTestCases =
     std::filesystem::path(__FILE__).parent_path().parent_path() / "cases";
 }  // namespace
 
-TEST_CASE("yarn eyelet margin: half the eyelet's height at the start, negative once above it", "[full][harness]") {
+TEST_CASE("yarn eyelet margin: half the eyelet's height at the start, negative once above it",
+          "[full][harness]") {
   const HarnessCase c = read_case(kTestCases / "tiny-heddle.toml");
   const HarnessLayout layout = build_layout(c);
   HarnessSimulation sim(c, layout);

@@ -5,8 +5,10 @@
 #include <string>
 
 #include "full/solver/linear_solver.hpp"
+#include "tests/full/dense_solution.hpp"
 
 using heddle::full::SparseLinearSolver;
+using heddle::test::relative_error;
 using Matrix = Eigen::SparseMatrix<double>;
 
 namespace {
@@ -32,11 +34,6 @@ Matrix chain(int n, double skew, bool indefinite) {
   A.setFromTriplets(t.begin(), t.end());
   A.makeCompressed();
   return A;
-}
-
-double relative_error(const Matrix& A, const Eigen::VectorXd& y, const Eigen::VectorXd& b) {
-  const Eigen::VectorXd exact = Eigen::MatrixXd(A).partialPivLu().solve(b);
-  return (y - exact).norm() / exact.norm();
 }
 
 }  // namespace
@@ -79,29 +76,68 @@ TEST_CASE("linear solver: symmetric definite, indefinite and unsymmetric tangent
       CHECK(ls.analyses == 1);
     }
   }
-  SECTION("automatic: GMRES until a solve is slow, then KLU until the next Newton solve") {
-    const Matrix A = chain(n, 1.0, false);
+  SECTION("automatic: block LU on whole 9 x 9 node blocks, KLU otherwise") {
+    const int nb = 117;  // 13 node blocks
+    const Matrix A = chain(nb, 0.3, false);
+    const Eigen::VectorXd bb = Eigen::VectorXd::LinSpaced(nb, -1.0, 2.0);
     SparseLinearSolver ls;
     REQUIRE(ls.factorize(A, 7, false));
-    CHECK(std::string(ls.method()).find("GMRES") != std::string::npos);
-    CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
-    INFO(ls.krylov_iterations << " GMRES iterations");
-    REQUIRE(ls.krylov_iterations > 12);  // the matrix is one that makes GMRES slow
+    CHECK(std::string(ls.method()) == "block LU");
+    const Eigen::VectorXd y = ls.solve(bb);
+    CHECK(relative_error(A, y, bb) < 1e-9);
+    CHECK((bb - A * y).norm() <= 1e-10 * bb.norm());
+    const Matrix B = 2.0 * A;
+    REQUIRE(ls.factorize(B, 7, false));
+    CHECK(relative_error(B, ls.solve(bb), bb) < 1e-9);
+    CHECK(ls.analyses == 1);
+    CHECK(ls.lu_fallbacks == 0);
+    SparseLinearSolver other;
+    const Matrix C = chain(n, 0.3, false);  // 120 rows: not whole blocks
+    REQUIRE(other.factorize(C, 7, false));
+    CHECK(std::string(other.method()) == "KLU LU");
+    CHECK(relative_error(C, other.solve(b), b) < 1e-9);
+  }
+  SECTION("automatic: a diagonal block that cannot be pivoted within itself goes to KLU") {
+    // [[0, I], [I, 0]] (9 x 9 blocks) is regular, but both diagonal blocks are zero, whichever the
+    // block order.
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(18, 18);
+    S.topRightCorner(9, 9).setIdentity();
+    S.bottomLeftCorner(9, 9).setIdentity();
+    for (int a = 0; a < 18; ++a)
+      S(a, a) = 1e-300;  // stored, so that the pattern holds the diagonal blocks
+    const Matrix A = S.sparseView(1.0, 1e-320);
+    const Eigen::VectorXd b2 = Eigen::VectorXd::LinSpaced(18, 1.0, 3.0);
+    SparseLinearSolver ls;
     REQUIRE(ls.factorize(A, 7, false));
     CHECK(std::string(ls.method()) == "KLU LU");
-    CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
-    ls.forget_failures();
-    REQUIRE(ls.factorize(A, 7, false));
-    CHECK(std::string(ls.method()).find("GMRES") != std::string::npos);
+    CHECK(ls.lu_fallbacks == 1);
+    CHECK(relative_error(A, ls.solve(b2), b2) < 1e-12);
+    // Nearly singular instead (1e-12 on the diagonal blocks): whichever way the solve goes (the block
+    // LU refined, or KLU when refinement cannot bring the residual down), it is the dense LU's.
+    for (int a = 0; a < 18; ++a)
+      S(a, a) = 1e-12;
+    const Matrix N = S.sparseView(1.0, 1e-320);
+    SparseLinearSolver ln;
+    REQUIRE(ln.factorize(N, 7, false));
+    INFO(ln.method());
+    CHECK(relative_error(N, ln.solve(b2), b2) < 1e-9);
   }
-  SECTION("unsymmetric pattern: UMFPACK LU") {
-    Matrix A = chain(n, 0.1, false);
-    A.coeffRef(0, n - 1) = 3.0;  // no mirror entry at (n-1, 0)
-    A.makeCompressed();
-    SparseLinearSolver ls;
-    REQUIRE(ls.factorize(A, 3, false));
-    CHECK(relative_error(A, ls.solve(b), b) < 1e-9);
-    CHECK(std::string(ls.method()) == "UMFPACK LU");
+  SECTION("unsymmetric pattern: block LU, KLU or UMFPACK LU") {
+    for (int size : {117, n}) {
+      Matrix A = chain(size, 0.1, false);
+      A.coeffRef(0, size - 1) = 3.0;  // no mirror entry at (size-1, 0)
+      A.makeCompressed();
+      const Eigen::VectorXd bs = Eigen::VectorXd::LinSpaced(size, -1.0, 2.0);
+      SparseLinearSolver ls;
+      REQUIRE(ls.factorize(A, 3, false));
+      CHECK(relative_error(A, ls.solve(bs), bs) < 1e-9);
+      CHECK(std::string(ls.method()) == (size % 9 == 0 ? "block LU" : "KLU LU"));
+      SparseLinearSolver lu;
+      lu.set_unsymmetric_method(SparseLinearSolver::Unsymmetric::umfpack);
+      REQUIRE(lu.factorize(A, 3, false));
+      CHECK(relative_error(A, lu.solve(bs), bs) < 1e-9);
+      CHECK(std::string(lu.method()) == "UMFPACK LU");
+    }
   }
 }
 
