@@ -42,9 +42,29 @@ PointValues point_values(const ElementVector& x, const Shape& s, double inv_jac)
   for (int n = 0; n < kElementNodes; ++n)
     for (int t = 0; t < 3; ++t) {
       const Feed f = feed(s, inv_jac, n, t);
-      for (int k = 0; k < f.count; ++k) v.segment<3>(3 * f.point[k]) += f.weight[k] * x.segment<3>(9 * n + 3 * t);
+      for (int k = 0; k < f.count; ++k)
+        v.segment<3>(3 * f.point[k]) += f.weight[k] * x.segment<3>(9 * n + 3 * t);
     }
   return v;
+}
+
+/// Kv += Bᵀ D B, with the sparsity of both: D couples few strains (section_law.hpp: 35 of its 225
+/// entries are nonzero), and row m of B is nonzero only on the point vectors a and b of strain m
+/// (director_strain.hpp), so Bᵀ (D B) is a sum of 15 updates of at most two 3-row strips. About a
+/// sixth of the dense product's work, where Eigen's dense 15 × 15 × 15 products went through its
+/// general matrix-matrix kernel (14 % of a column run's profile, measured).
+void add_material_tangent(const StrainJacobian& B, const SectionStiffness& D, PointMatrix& Kv) {
+  const PointMatrix Bt = B.transpose();   // column n: row n of B
+  PointMatrix DBt = PointMatrix::Zero();  // column m: row m of D B
+  for (int m = 0; m < kStrains; ++m)
+    for (int n = 0; n < kStrains; ++n)
+      if (const double d = D(m, n); d != 0) DBt.col(m) += d * Bt.col(n);
+  for (int m = 0; m < kStrains; ++m) {
+    const StrainTerm& t = kStrainTerms[m];
+    Kv.middleRows<3>(3 * t.a).noalias() += Bt.block<3, 1>(3 * t.a, m) * DBt.col(m).transpose();
+    if (t.b != t.a)
+      Kv.middleRows<3>(3 * t.b).noalias() += Bt.block<3, 1>(3 * t.b, m) * DBt.col(m).transpose();
+  }
 }
 
 }  // namespace
@@ -54,7 +74,8 @@ BeamElementReference beam_element_reference(const ElementVector& X) {
   for (int g = 0; g < kGaussPoints; ++g) {
     const Shape& s = gauss_shape(g);
     Eigen::Vector3d dR = Eigen::Vector3d::Zero();
-    for (int n = 0; n < kElementNodes; ++n) dR += s.dN[n] * X.segment<3>(9 * n);
+    for (int n = 0; n < kElementNodes; ++n)
+      dR += s.dN[n] * X.segment<3>(9 * n);
     const double J = dR.norm();
     if (!(J > 0)) throw std::invalid_argument("beam_element_reference: degenerate element (zero length)");
     ref.jacobian[g] = J;
@@ -72,7 +93,8 @@ StrainVector beam_stress_resultants(const ElementVector& x, const BeamElementRef
   return D * (director_strain(beam_point_values(x, ref, g)) - ref.strain[g]);
 }
 
-double beam_element_energy(const ElementVector& x, const BeamElementReference& ref, const SectionStiffness& D) {
+double beam_element_energy(const ElementVector& x, const BeamElementReference& ref,
+                           const SectionStiffness& D) {
   double W = 0;
   for (int g = 0; g < kGaussPoints; ++g) {
     const StrainVector e = director_strain(beam_point_values(x, ref, g)) - ref.strain[g];
@@ -96,24 +118,29 @@ void beam_element_residual_tangent(const ElementVector& x, const BeamElementRefe
     PointMatrix Kv;
     if (K) {
       const StrainVector& geometric = iteration_stress ? (*iteration_stress)[g] : sigma;
-      Kv = J * (B.transpose() * D * B + director_strain_hessian_contraction(geometric));
+      Kv = director_strain_hessian_contraction(geometric);
+      add_material_tangent(B, D, Kv);
+      Kv *= J;
     }
 
+    // With G = ∂v/∂x (each node vector feeds at most two point vectors): f += Gᵀ fv and
+    // K += Gᵀ Kv G, the latter as T = Kv G first, then Gᵀ T.
+    Feed feeds[kElementNodes * 3];
     for (int n = 0; n < kElementNodes; ++n)
-      for (int t = 0; t < 3; ++t) {
-        const int row = 9 * n + 3 * t;
-        const Feed fr = feed(s, inv_jac, n, t);
-        for (int k = 0; k < fr.count; ++k) f.segment<3>(row) += fr.weight[k] * fv.segment<3>(3 * fr.point[k]);
-        if (!K) continue;
-        for (int m = 0; m < kElementNodes; ++m)
-          for (int u = 0; u < 3; ++u) {
-            const Feed fc = feed(s, inv_jac, m, u);
-            auto block = K->block<3, 3>(row, 9 * m + 3 * u);
-            for (int k = 0; k < fr.count; ++k)
-              for (int l = 0; l < fc.count; ++l)
-                block += (fr.weight[k] * fc.weight[l]) * Kv.block<3, 3>(3 * fr.point[k], 3 * fc.point[l]);
-          }
-      }
+      for (int t = 0; t < 3; ++t)
+        feeds[3 * n + t] = feed(s, inv_jac, n, t);
+    for (int q = 0; q < kElementNodes * 3; ++q)  // node vector q: DOFs 3q..3q+2 (9 n + 3 t)
+      for (int k = 0; k < feeds[q].count; ++k)
+        f.segment<3>(3 * q) += feeds[q].weight[k] * fv.segment<3>(3 * feeds[q].point[k]);
+    if (!K) continue;
+    Eigen::Matrix<double, kPointDofs, kElementDofs> T =
+        Eigen::Matrix<double, kPointDofs, kElementDofs>::Zero();
+    for (int q = 0; q < kElementNodes * 3; ++q)
+      for (int k = 0; k < feeds[q].count; ++k)
+        T.middleCols<3>(3 * q) += feeds[q].weight[k] * Kv.middleCols<3>(3 * feeds[q].point[k]);
+    for (int q = 0; q < kElementNodes * 3; ++q)
+      for (int k = 0; k < feeds[q].count; ++k)
+        K->middleRows<3>(3 * q) += feeds[q].weight[k] * T.middleRows<3>(3 * feeds[q].point[k]);
   }
 }
 

@@ -313,24 +313,23 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
   if (!symmetric) {
     s.unsymmetric = &A;
     s.unsymmetric_pattern = fingerprint;
-    if (s.mirror_pattern != fingerprint || s.mirror.empty()) {
-      s.mirror = mirror_index(A);
-      s.mirror_pattern = fingerprint;
-      if (!s.mirror.empty()) s.sym = A;  // takes the pattern
-    }
     const bool use_block = unsymmetric_method_ == Unsymmetric::automatic && BlockLU::applicable(A);
     const bool use_klu =
         unsymmetric_method_ == Unsymmetric::klu || unsymmetric_method_ == Unsymmetric::automatic;
     const bool use_gmres = unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part;
+    // The mirror map, A by rows and the symmetric part serve GMRES (many products with A); the
+    // direct methods' refinement takes one or two products, by columns.
     s.by_rows.clear();
-    if (!s.mirror.empty()) {
+    if (use_gmres && (s.mirror_pattern != fingerprint || s.mirror.empty())) {
+      s.mirror = mirror_index(A);
+      s.mirror_pattern = fingerprint;
+      if (!s.mirror.empty()) s.sym = A;  // takes the pattern
+    }
+    if (use_gmres && !s.mirror.empty()) {
       const double* a = A.valuePtr();
       s.by_rows.resize(s.mirror.size());
       for (std::size_t k = 0; k < s.mirror.size(); ++k)
         s.by_rows[k] = a[s.mirror[k]];
-    }
-    if (use_gmres && !s.mirror.empty()) {
-      const double* a = A.valuePtr();
       double* v = s.sym.valuePtr();
       for (std::size_t k = 0; k < s.mirror.size(); ++k)
         v[k] = 0.5 * (a[k] + s.by_rows[k]);
