@@ -34,11 +34,12 @@ void BlockLU::analyze(const Eigen::SparseMatrix<double>& A) {
   std::vector<std::vector<int>> adjacent(n);
   for (int c = 0; c < A.outerSize(); ++c) {
     const int j = c / kN;
-    for (int e = outer[c]; e < outer[c + 1]; ++e)  // rows increase: each node's rows come together
-      if (const int i = inner[e] / kN; i != j && (e == outer[c] || inner[e - 1] / kN != i)) {
-        adjacent[j].push_back(i);
-        adjacent[i].push_back(j);
-      }
+    for (int e = outer[c], end = outer[c + 1]; e < end;) {  // rows increase: one node's come together
+      const int i = inner[e] / kN, last = kN * (i + 1);
+      while (e < end && inner[e] < last)
+        ++e;
+      if (i != j) adjacent[j].push_back(i), adjacent[i].push_back(j);
+    }
   }
   std::vector<int> Ap(n + 1, 0), Ai;
   for (int j = 0; j < n; ++j) {
@@ -103,30 +104,27 @@ void BlockLU::analyze(const Eigen::SparseMatrix<double>& A) {
   values_.assign(offset, 0.0);
   pivots_.assign(static_cast<std::size_t>(n) * kN, 0);
 
-  // Where each stored entry of A goes (the rows of a column increase, so a row node's block is
-  // looked up once per column).
+  // Where each stored entry of A goes, by runs of rows of one node (the rows of a column increase).
   scatter_.assign(A.nonZeros(), 0);
   for (int c = 0; c < A.outerSize(); ++c) {
     const int k = inverse_[c / kN];
     const Column& col = columns_[k];
-    int last_node = -1;
-    std::size_t base = 0;
-    for (int e = outer[c]; e < outer[c + 1]; ++e) {
-      if (inner[e] / kN != last_node) {
-        last_node = inner[e] / kN;
-        const int i = inverse_[last_node];
-        base = col.diagonal;
-        if (i < k) {
-          const int* first = upper_rows_.data() + col.upper_begin;
-          base = col.upper +
-                 kArea * (std::lower_bound(first, first + (col.upper_end - col.upper_begin), i) - first);
-        } else if (i > k) {
-          const int* first = lower_rows_.data() + col.lower_begin;
-          base = col.lower +
-                 kArea * (std::lower_bound(first, first + (col.lower_end - col.lower_begin), i) - first);
-        }
+    for (int e = outer[c], end = outer[c + 1]; e < end;) {
+      const int node = inner[e] / kN, last = kN * (node + 1);
+      const int i = inverse_[node];
+      std::size_t base = col.diagonal;
+      if (i < k) {
+        const int* first = upper_rows_.data() + col.upper_begin;
+        base = col.upper +
+               kArea * (std::lower_bound(first, first + (col.upper_end - col.upper_begin), i) - first);
+      } else if (i > k) {
+        const int* first = lower_rows_.data() + col.lower_begin;
+        base = col.lower +
+               kArea * (std::lower_bound(first, first + (col.lower_end - col.lower_begin), i) - first);
       }
-      scatter_[e] = base + (inner[e] % kN) + kN * (c % kN);
+      base += kN * (c % kN);
+      for (; e < end && inner[e] < last; ++e)
+        scatter_[e] = base + (inner[e] - kN * node);
     }
   }
 }
@@ -157,23 +155,36 @@ bool factor_diagonal(BlockMap D, int* piv, const Segment& scale, double floor) {
   return true;
 }
 
-/// x ← D⁻¹ x with D's LU from factor_diagonal.
+/// x ← D⁻¹ x with D's LU from factor_diagonal. (Loops of fixed size: Eigen's triangular solvers
+/// take their general path for these.)
 void solve_diagonal(const double* lu, const int* piv, double* x) {
   const ConstBlockMap D(lu);
   Segment y;
   for (int r = 0; r < kN; ++r)
     y[r] = x[piv[r]];
-  D.triangularView<Eigen::UnitLower>().solveInPlace(y);
-  D.triangularView<Eigen::Upper>().solveInPlace(y);
+  for (int c = 0; c < kN; ++c)  // L y' = y, L unit lower
+    for (int r = c + 1; r < kN; ++r)
+      y[r] -= D(r, c) * y[c];
+  for (int c = kN - 1; c >= 0; --c) {  // U x = y'
+    y[c] /= D(c, c);
+    for (int r = 0; r < c; ++r)
+      y[r] -= D(r, c) * y[c];
+  }
   for (int r = 0; r < kN; ++r)
     x[r] = y[r];
 }
 
-/// W ← W D⁻¹ with D's LU from factor_diagonal: W D⁻¹ = W U⁻¹ L⁻¹ P.
+/// W ← W D⁻¹ with D's LU from factor_diagonal: W D⁻¹ = W U⁻¹ L⁻¹ P, column by column of W.
 void right_divide(const double* lu, const int* piv, BlockMap W) {
   const ConstBlockMap D(lu);
-  D.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(W);
-  D.triangularView<Eigen::UnitLower>().solveInPlace<Eigen::OnTheRight>(W);
+  for (int c = 0; c < kN; ++c) {  // Y U = W
+    for (int r = 0; r < c; ++r)
+      W.col(c) -= D(r, c) * W.col(r);
+    W.col(c) /= D(c, c);
+  }
+  for (int c = kN - 1; c >= 0; --c)  // Z L = Y, L unit lower
+    for (int r = c + 1; r < kN; ++r)
+      W.col(c) -= D(r, c) * W.col(r);
   const Block Z = W;
   for (int r = 0; r < kN; ++r)
     W.col(piv[r]) = Z.col(r);
@@ -205,7 +216,7 @@ bool BlockLU::factorize(const Eigen::SparseMatrix<double>& A) {
       const Column& cj = columns_[j];
       for (int l = cj.lower_begin; l < cj.lower_end; ++l) {
         const ConstBlockMap Lij(v + cj.lower + kArea * (l - cj.lower_begin));
-        BlockMap(v + where[lower_rows_[l]]).noalias() -= Lij * Ujk;
+        BlockMap(v + where[lower_rows_[l]]).noalias() -= Lij.lazyProduct(Ujk);  // not Eigen's GEMM path
       }
     }
     Segment scale = ConstBlockMap(v + col.diagonal).cwiseAbs().colwise().maxCoeff().transpose();
