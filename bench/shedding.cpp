@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--progress", progress, "a line per step on stderr");
   app.add_option("--unsymmetric", unsymmetric,
-                 "unsymmetric tangents: automatic (GMRES on the symmetric part's LDLt, KLU once GMRES is "
-                 "slow), gmres, klu or umfpack")
+                 "unsymmetric tangents: automatic (block LU on the 9 x 9 node blocks, KLU where it cannot "
+                 "pivot), gmres (on the symmetric part's LDLt), klu or umfpack")
       ->check(CLI::IsMember({"automatic", "gmres", "klu", "umfpack"}))
       ->capture_default_str();
   app.add_flag("--no-split", no_split,
