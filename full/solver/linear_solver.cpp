@@ -233,24 +233,36 @@ bool refine(const LinearOperator& apply_A, const Eigen::VectorXd& b, Eigen::Vect
   return true;
 }
 
-/// Symbolic analysis when the pattern is new, then the numeric factorization; timings and counts
-/// go into `stats`.
-template <class Solver>
-bool factor(Solver& solver, const Matrix& M, bool& ready, std::uint64_t& pattern, std::uint64_t fingerprint,
-            SparseLinearSolver& stats) {
+/// Symbolic analysis (`analyze()`) when the pattern is new, then the numeric factorization
+/// (`numeric()`, true on success); timings and counts go into `stats`.
+template <class Analyze, class Numeric>
+bool timed_factor(bool& ready, std::uint64_t& pattern, std::uint64_t fingerprint, SparseLinearSolver& stats,
+                  Analyze analyze, Numeric numeric) {
   if (!ready || pattern != fingerprint) {
     const auto t0 = Clock::now();
-    solver.analyzePattern(M);
+    analyze();
     stats.analyze_seconds += seconds_since(t0);
     ++stats.analyses;
     ready = true;
     pattern = fingerprint;
   }
   const auto t0 = Clock::now();
-  solver.factorize(M);
+  const bool ok = numeric();
   stats.factorize_seconds += seconds_since(t0);
   ++stats.factorizations;
-  return solver.info() == Eigen::Success;
+  return ok;
+}
+
+/// timed_factor for an Eigen sparse solver.
+template <class Solver>
+bool factor(Solver& solver, const Matrix& M, bool& ready, std::uint64_t& pattern, std::uint64_t fingerprint,
+            SparseLinearSolver& stats) {
+  return timed_factor(
+      ready, pattern, fingerprint, stats, [&] { solver.analyzePattern(M); },
+      [&] {
+        solver.factorize(M);
+        return solver.info() == Eigen::Success;
+      });
 }
 }  // namespace
 
@@ -339,18 +351,9 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
       }
     }
     if (use_block) {
-      if (!s.block_ready || s.block_pattern != fingerprint) {
-        const auto t0 = Clock::now();
-        s.block.analyze(A);
-        analyze_seconds += seconds_since(t0);
-        ++analyses;
-        s.block_ready = true, s.block_pattern = fingerprint;
-      }
-      const auto t0 = Clock::now();
-      const bool ok = s.block.factorize(A);
-      factorize_seconds += seconds_since(t0);
-      ++factorizations;
-      if (ok) {
+      if (timed_factor(
+              s.block_ready, s.block_pattern, fingerprint, *this, [&] { s.block.analyze(A); },
+              [&] { return s.block.factorize(A); })) {
         s.active = Method::block_lu;
         return true;
       }

@@ -11,7 +11,7 @@
 /// pivoted within itself, or refinement leaves the residual above 1e-6 ‖b‖, KLU (a scalar sparse LU
 /// that pivots across blocks) takes over for that solve, and UMFPACK when KLU fails too
 /// (lu_fallbacks counts both). On interlock-28's 8,280-DOF column tangents the block LU factorizes
-/// in 1.5 ms where KLU takes 3.6 to 5.5 ms (refactorization with a kept row order) and CHOLMOD's
+/// in 1.3 ms where KLU takes 3.6 to 5.6 ms (refactorization with a kept row order) and CHOLMOD's
 /// LDLᵀ of the symmetric part 4.4 ms (docs/benchmarks.md, nineteenth session).
 ///
 /// Unsymmetric::gmres_on_symmetric_part: K = S + W with S = (K + Kᵀ)/2. The skew part W is tiny
