@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
       CouplingGraph graph(model.node_count());
       contact.declare_coupling(graph);
       BlockSparsity pattern(graph);
-      Eigen::SparseMatrix<double> K = pattern.make_matrix();
-      TangentScatter scatter(pattern, K);
+      BlockMatrix K(pattern);
+      TangentScatter scatter(K);
       r.setZero();
       auto t2 = std::chrono::steady_clock::now();
       contact.assemble(x, 1, r, &scatter);

@@ -18,29 +18,16 @@ using ConstBlockMap = Eigen::Map<const Block>;
 using Segment = Eigen::Matrix<double, kN, 1>;
 }  // namespace
 
-bool BlockLU::applicable(const Eigen::SparseMatrix<double>& A) {
-  return A.rows() == A.cols() && A.rows() > 0 && A.rows() % kN == 0 && A.isCompressed();
-}
-
-void BlockLU::analyze(const Eigen::SparseMatrix<double>& A) {
-  if (!applicable(A)) throw std::invalid_argument("BlockLU::analyze: not a square matrix of 9 x 9 blocks");
-  nodes_ = static_cast<int>(A.rows() / kN);
+void BlockLU::analyze(const BlockView& A) {
+  nodes_ = A.node_count();
   const int n = nodes_;
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
 
   // The node graph of A + Aᵀ, without its diagonal (AMD ignores it): L and U then have transposed
-  // structures even where A's pattern is not symmetric.
+  // structures even where A's is not symmetric.
   std::vector<std::vector<int>> adjacent(n);
-  for (int c = 0; c < A.outerSize(); ++c) {
-    const int j = c / kN;
-    for (int e = outer[c], end = outer[c + 1]; e < end;) {  // rows increase: one node's come together
-      const int i = inner[e] / kN, last = kN * (i + 1);
-      while (e < end && inner[e] < last)
-        ++e;
-      if (i != j) adjacent[j].push_back(i), adjacent[i].push_back(j);
-    }
-  }
+  for (int j = 0; j < n; ++j)
+    for (int p = A.start[j]; p < A.start[j + 1]; ++p)
+      if (const int i = A.rows[p]; i != j) adjacent[j].push_back(i), adjacent[i].push_back(j);
   std::vector<int> Ap(n + 1, 0), Ai;
   for (int j = 0; j < n; ++j) {
     auto& a = adjacent[j];
@@ -104,14 +91,14 @@ void BlockLU::analyze(const Eigen::SparseMatrix<double>& A) {
   values_.assign(offset, 0.0);
   pivots_.assign(static_cast<std::size_t>(n) * kN, 0);
 
-  // Where each stored entry of A goes, by runs of rows of one node (the rows of a column increase).
-  scatter_.assign(A.nonZeros(), 0);
-  for (int c = 0; c < A.outerSize(); ++c) {
-    const int k = inverse_[c / kN];
+  // Where each block of A goes; the others (fill) start at zero.
+  slot_.assign(A.block_count(), 0);
+  std::vector<unsigned char> covered(offset / kArea, 0);
+  for (int j = 0; j < n; ++j) {
+    const int k = inverse_[j];
     const Column& col = columns_[k];
-    for (int e = outer[c], end = outer[c + 1]; e < end;) {
-      const int node = inner[e] / kN, last = kN * (node + 1);
-      const int i = inverse_[node];
+    for (int p = A.start[j]; p < A.start[j + 1]; ++p) {
+      const int i = inverse_[A.rows[p]];
       std::size_t base = col.diagonal;
       if (i < k) {
         const int* first = upper_rows_.data() + col.upper_begin;
@@ -122,11 +109,13 @@ void BlockLU::analyze(const Eigen::SparseMatrix<double>& A) {
         base = col.lower +
                kArea * (std::lower_bound(first, first + (col.lower_end - col.lower_begin), i) - first);
       }
-      base += kN * (c % kN);
-      for (; e < end && inner[e] < last; ++e)
-        scatter_[e] = base + (inner[e] - kN * node);
+      slot_[p] = base;
+      covered[base / kArea] = 1;
     }
   }
+  fill_.clear();
+  for (std::size_t b = 0; b < covered.size(); ++b)
+    if (!covered[b]) fill_.push_back(kArea * b);
 }
 
 namespace {
@@ -192,13 +181,14 @@ void right_divide(const double* lu, const int* piv, BlockMap W) {
 
 }  // namespace
 
-bool BlockLU::factorize(const Eigen::SparseMatrix<double>& A) {
-  if (A.nonZeros() != static_cast<Eigen::Index>(scatter_.size()) || A.rows() != kN * nodes_)
-    throw std::invalid_argument("BlockLU::factorize: not the analyzed pattern");
-  std::fill(values_.begin(), values_.end(), 0.0);
-  const double* a = A.valuePtr();
-  for (std::size_t e = 0; e < scatter_.size(); ++e)
-    values_[scatter_[e]] = a[e];
+bool BlockLU::factorize(const BlockView& A, const double* a) {
+  if (A.block_count() != static_cast<int>(slot_.size()) || A.node_count() != nodes_)
+    throw std::invalid_argument("BlockLU::factorize: not the analyzed structure");
+  for (std::size_t f : fill_)
+    std::fill_n(values_.begin() + static_cast<std::ptrdiff_t>(f), kArea, 0.0);
+  for (std::size_t p = 0; p < slot_.size(); ++p)
+    std::copy_n(a + static_cast<std::size_t>(kArea) * A.ids[p], kArea,
+                values_.begin() + static_cast<std::ptrdiff_t>(slot_[p]));
 
   std::vector<std::size_t> where(nodes_, 0);  // value offset of row i's block in the current column
   double* v = values_.data();

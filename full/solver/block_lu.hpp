@@ -3,12 +3,13 @@
 /// Sparse LU of a matrix made of dense 9 × 9 node blocks, without pivoting between blocks.
 ///
 /// Every node of the model carries kBlock = 9 DOFs and every element couples all DOFs of its nodes
-/// (block_sparsity.hpp), so the tangent is the node graph with dense blocks. The scalar sparse LUs
+/// (block_sparsity.hpp), so the tangent is the node graph with dense blocks; the input is a BlockView
+/// of such a matrix, its blocks copied whole into the factors. The scalar sparse LUs
 /// (KLU, CHOLMOD simplicial) handle it one entry at a time, with indirect addressing for each; the
 /// supernodal ones (UMFPACK, CHOLMOD supernodal) call BLAS on fronts of a few blocks, where the calls'
 /// overhead dominates. Here the unit of work is a fixed-size 9 × 9 product.
 ///
-///   - analyze: the node graph of A's pattern, ordered by AMD (Amestoy, Davis & Duff, SIAM J. Matrix
+///   - analyze: the node graph of A's block structure, ordered by AMD (Amestoy, Davis & Duff, SIAM J. Matrix
 ///     Anal. Appl. 17(4), 1996; SuiteSparse's amd_order), and its block elimination structure: the
 ///     rows of block column j of L are A's rows of column j below j and those of j's children in the
 ///     elimination tree (George & Liu, Computer Solution of Large Sparse Positive Definite Systems,
@@ -22,25 +23,25 @@
 ///
 /// Example:
 ///   BlockLU lu;
-///   lu.analyze(A);                  // once per pattern
-///   if (lu.factorize(A)) lu.solve(b);  // b becomes A⁻¹ b
+///   lu.analyze(view);                           // once per structure
+///   if (lu.factorize(view, values)) lu.solve(b);  // b becomes A⁻¹ b
 
-#include <Eigen/SparseCore>
+#include <Eigen/Core>
 #include <vector>
+
+#include "full/solver/block_sparsity.hpp"
 
 namespace heddle::full {
 
 class BlockLU {
  public:
-  static constexpr int kSize = 9;  ///< DOFs per node block (kBlock of block_sparsity.hpp)
+  static constexpr int kSize = kBlock;  ///< DOFs per node block
 
-  /// True when A can be handled: square, of a size that is a multiple of kSize.
-  static bool applicable(const Eigen::SparseMatrix<double>& A);
-  /// Ordering and block structure from A's pattern (CSC, compressed).
-  void analyze(const Eigen::SparseMatrix<double>& A);
-  /// Numeric factorization of A, which must have the pattern given to analyze(). False when a
-  /// diagonal block is (numerically) singular.
-  bool factorize(const Eigen::SparseMatrix<double>& A);
+  /// Ordering and block structure from A's (its rows, not its ids or values).
+  void analyze(const BlockView& A);
+  /// Numeric factorization of the matrix whose blocks A picks out of `values` (A must have the
+  /// structure given to analyze()). False when a diagonal block is (numerically) singular.
+  bool factorize(const BlockView& A, const double* values);
   /// Overwrites b with A⁻¹ b, using the last successful factorization.
   void solve(Eigen::VectorXd& b) const;
 
@@ -65,9 +66,10 @@ class BlockLU {
   std::vector<int> upper_rows_;  ///< per column, the positions j < k of its U blocks
   std::vector<int> lower_rows_;  ///< per column, the positions i > k of its L blocks
   std::vector<Column> columns_;
-  std::vector<std::size_t> scatter_;  ///< for each stored entry of A, where it goes in values_
-  std::vector<double> values_;        ///< the blocks, column-major 9 × 9 each
-  std::vector<int> pivots_;           ///< per column, the row order of its diagonal block's LU
+  std::vector<std::size_t> slot_;  ///< for each block of A, where it goes in values_
+  std::vector<std::size_t> fill_;  ///< the blocks of values_ that no block of A covers
+  std::vector<double> values_;     ///< the blocks, column-major 9 × 9 each
+  std::vector<int> pivots_;        ///< per column, the row order of its diagonal block's LU
 };
 
 }  // namespace heddle::full

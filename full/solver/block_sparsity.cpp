@@ -7,6 +7,19 @@
 
 namespace heddle::full {
 
+namespace {
+/// FNV-1a over a block structure.
+std::uint64_t structure_hash(std::span<const int> start, std::span<const int> rows) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+  for (int v : start)
+    mix(static_cast<std::uint64_t>(v));
+  for (int v : rows)
+    mix(static_cast<std::uint64_t>(v));
+  return h;
+}
+}  // namespace
+
 void CouplingGraph::add_clique(std::span<const int> nodes) {
   for (int i : nodes)
     if (i < 0 || i >= node_count_)
@@ -34,56 +47,147 @@ std::vector<std::vector<int>> CouplingGraph::neighbours() const {
   return out;
 }
 
-BlockSparsity::BlockSparsity(const CouplingGraph& graph) : neighbours_(graph.neighbours()) {
-  column_offset_.resize(neighbours_.size() + 1);
-  std::int64_t offset = 0;
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the structure
-  auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
-  for (std::size_t j = 0; j < neighbours_.size(); ++j) {
-    column_offset_[j] = offset;
-    offset += static_cast<std::int64_t>(kBlock * kBlock) * static_cast<std::int64_t>(neighbours_[j].size());
-    mix(neighbours_[j].size());
-    for (int i : neighbours_[j])
-      mix(static_cast<std::uint64_t>(i));
+BlockSparsity::BlockSparsity(const CouplingGraph& graph) {
+  const std::vector<std::vector<int>> neighbours = graph.neighbours();
+  for (const std::vector<int>& rows : neighbours) {
+    rows_.insert(rows_.end(), rows.begin(), rows.end());
+    if (rows_.size() > static_cast<std::size_t>(std::numeric_limits<int>::max() / kBlockArea))
+      throw std::length_error("BlockSparsity: too many blocks");
+    column_start_.push_back(static_cast<int>(rows_.size()));
   }
-  column_offset_.back() = offset;
-  fingerprint_ = h;
+  finish();
 }
 
-BlockRef BlockSparsity::block(int i, int j) const {
-  const auto& rows = neighbours_[j];
-  const auto it = std::lower_bound(rows.begin(), rows.end(), i);
-  if (it == rows.end() || *it != i) return {};
-  const std::int64_t stride = kBlock * static_cast<std::int64_t>(rows.size());
-  return {column_offset_[j] + kBlock * (it - rows.begin()), stride};
-}
-
-Eigen::SparseMatrix<double> BlockSparsity::make_matrix() const {
-  const int n = dof_count();
-  const std::int64_t nnz = column_offset_.back();
-  if (nnz > std::numeric_limits<int>::max()) throw std::length_error("BlockSparsity: too many non-zeros");
-  Eigen::SparseMatrix<double> A(n, n);
-  A.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-  int* outer = A.outerIndexPtr();
-  int* inner = A.innerIndexPtr();
-  for (std::size_t j = 0; j < neighbours_.size(); ++j) {
-    const auto& rows = neighbours_[j];
-    for (int b = 0; b < kBlock; ++b) {
-      std::int64_t k = column_offset_[j] + b * kBlock * static_cast<std::int64_t>(rows.size());
-      outer[kBlock * j + b] = static_cast<int>(k);
-      for (int i : rows)
-        for (int a = 0; a < kBlock; ++a)
-          inner[k++] = kBlock * i + a;
+BlockSparsity BlockSparsity::of_pattern(const Eigen::SparseMatrix<double>& A) {
+  if (A.rows() != A.cols() || A.rows() % kBlock != 0)
+    throw std::invalid_argument("BlockSparsity::of_pattern: not a square matrix of 9 x 9 blocks");
+  const int n = static_cast<int>(A.rows() / kBlock);
+  std::vector<std::vector<int>> adjacent(n);
+  for (int j = 0; j < n; ++j)
+    adjacent[j].push_back(j);
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it) {
+      const int i = static_cast<int>(it.row()) / kBlock, j = c / kBlock;
+      adjacent[j].push_back(i), adjacent[i].push_back(j);
     }
+  BlockSparsity out;
+  for (std::vector<int>& rows : adjacent) {
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    out.rows_.insert(out.rows_.end(), rows.begin(), rows.end());
+    out.column_start_.push_back(static_cast<int>(out.rows_.size()));
   }
-  outer[n] = static_cast<int>(nnz);
-  std::fill(A.valuePtr(), A.valuePtr() + nnz, 0.0);
+  out.finish();
+  return out;
+}
+
+void BlockSparsity::finish() {
+  // Column j's blocks are met in increasing row i; for i > j, block (j, i) is the next unmatched
+  // one of column i, whose rows below j have all been matched already.
+  const int n = node_count();
+  mirror_.assign(rows_.size(), -1);
+  std::vector<int> next(column_start_.begin(), column_start_.end() - 1);
+  for (int j = 0; j < n; ++j)
+    for (int k = column_start_[j]; k < column_start_[j + 1]; ++k) {
+      const int i = rows_[k];
+      if (i < j) continue;
+      const int m = next[i]++;
+      assert(rows_[m] == j && "BlockSparsity: the structure is not symmetric");
+      mirror_[k] = m, mirror_[m] = k;
+    }
+  fingerprint_ = structure_hash(column_start_, rows_);
+}
+
+int BlockSparsity::block_index(int i, int j) const {
+  const int* first = rows_.data() + column_start_[j];
+  const int* last = rows_.data() + column_start_[j + 1];
+  const int* it = std::lower_bound(first, last, i);
+  return it == last || *it != i ? -1 : static_cast<int>(it - rows_.data());
+}
+
+BlockMatrix::BlockMatrix(const BlockSparsity& pattern)
+    : pattern_(&pattern),
+      values_(static_cast<std::size_t>(kBlockArea) * pattern.block_count(), 0.0),
+      written_(pattern.block_count(), 0) {}
+
+BlockMatrix::BlockMatrix(const BlockSparsity& pattern, const Eigen::SparseMatrix<double>& A)
+    : BlockMatrix(pattern) {
+  if (A.rows() != pattern.dof_count() || A.cols() != pattern.dof_count())
+    throw std::invalid_argument("BlockMatrix: the matrix does not have the pattern's size");
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      const int k = pattern.block_index(r / kBlock, c / kBlock);
+      if (k < 0) throw std::invalid_argument("BlockMatrix: an entry outside the pattern");
+      at(k, r % kBlock, c % kBlock) += it.value();
+      if (it.value() != 0) mark_written(k);
+    }
+}
+
+void BlockMatrix::clear() {
+  for (std::size_t k = 0; k < written_.size(); ++k)
+    if (written_[k]) {
+      std::fill_n(block(static_cast<int>(k)), kBlockArea, 0.0);
+      written_[k] = 0;
+    }
+}
+
+Eigen::SparseMatrix<double> BlockMatrix::to_sparse() const {
+  Eigen::SparseMatrix<double> A;
+  copy_to_sparse(BlockView::whole(*pattern_), values(), A, false);
   return A;
 }
 
-TangentScatter::TangentScatter(const BlockSparsity& pattern, Eigen::SparseMatrix<double>& matrix)
-    : pattern_(pattern), values_(matrix.valuePtr()) {
-  assert(matrix.rows() == pattern.dof_count() && matrix.isCompressed());
+BlockView BlockView::whole(const BlockSparsity& pattern) {
+  BlockView v;
+  v.start.assign(pattern.column_start().begin(), pattern.column_start().end());
+  v.rows.assign(pattern.rows().begin(), pattern.rows().end());
+  v.ids.resize(v.rows.size());
+  for (std::size_t k = 0; k < v.ids.size(); ++k)
+    v.ids[k] = static_cast<int>(k);
+  v.fingerprint = pattern.fingerprint();
+  return v;
+}
+
+void BlockView::stamp() {
+  fingerprint = structure_hash(start, rows);
+}
+
+void copy_to_sparse(const BlockView& v, const double* values, Eigen::SparseMatrix<double>& A,
+                    bool same_structure) {
+  const int n = kBlock * v.node_count();
+  if (!same_structure || A.rows() != n) {
+    A.resize(n, n);
+    A.resizeNonZeros(static_cast<Eigen::Index>(kBlockArea) * v.block_count());
+    int* outer = A.outerIndexPtr();
+    int* inner = A.innerIndexPtr();
+    int e = 0;
+    for (int j = 0; j < v.node_count(); ++j)
+      for (int b = 0; b < kBlock; ++b) {
+        outer[kBlock * j + b] = e;
+        for (int p = v.start[j]; p < v.start[j + 1]; ++p)
+          for (int r = 0; r < kBlock; ++r)
+            inner[e++] = kBlock * v.rows[p] + r;
+      }
+    outer[n] = e;
+  }
+  double* a = A.valuePtr();
+  for (int j = 0; j < v.node_count(); ++j)
+    for (int b = 0; b < kBlock; ++b)
+      for (int p = v.start[j]; p < v.start[j + 1]; ++p)
+        a = std::copy_n(values + static_cast<std::size_t>(kBlockArea) * v.ids[p] + kBlock * b, kBlock, a);
+}
+
+void multiply(const BlockView& A, const double* values, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  using Block = Eigen::Matrix<double, kBlock, kBlock>;
+  using Segment = Eigen::Matrix<double, kBlock, 1>;
+  y.setZero(x.size());
+  for (int j = 0; j < A.node_count(); ++j) {
+    const Segment xj = x.segment<kBlock>(kBlock * j);
+    for (int p = A.start[j]; p < A.start[j + 1]; ++p)
+      y.segment<kBlock>(kBlock * A.rows[p]).noalias() +=
+          Eigen::Map<const Block>(values + static_cast<std::size_t>(kBlockArea) * A.ids[p]) * xj;
+  }
 }
 
 }  // namespace heddle::full

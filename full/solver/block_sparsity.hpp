@@ -1,19 +1,24 @@
 #pragma once
 /// \file block_sparsity.hpp
-/// Sparse tangent with dense 9 x 9 node blocks, and the scatter of element matrices into it.
+/// Sparse tangent of dense 9 x 9 node blocks, and the scatter of element matrices into it.
 ///
 /// Every node carries kNodeDofs = 9 DOFs and every element couples all DOFs of its nodes, so the
-/// pattern is the node graph with dense blocks. Column 9j+b of the CSC matrix holds, for each neighbour
-/// i of node j in increasing order, the rows 9i..9i+8; the entry (9i+a, 9j+b) therefore sits at
+/// pattern is the node graph with dense blocks. The blocks are numbered by block column (column node
+/// j, its row nodes i in increasing order) and stored one after the other, each column-major: the
+/// entry (9i+a, 9j+b) sits at
 ///
-///     values[ block(i, j).base + b * block(i, j).stride + a ].
+///     values[81 * block_index(i, j) + 9 b + a].
 ///
-/// The pattern is built once per coupling graph; the symbolic factorization is reused while it lasts.
+/// A BlockMatrix remembers which blocks some element wrote since it was last cleared: an open
+/// contact element writes nothing, so the blocks it declared stay untouched, and the linear solver
+/// leaves them out (linear_solver.hpp) without reading their values. The pattern is built once per
+/// coupling graph; the symbolic factorization is reused while it lasts.
 ///
 /// Example:
 ///   CouplingGraph g(n_nodes);  g.add_clique(element_nodes);
 ///   BlockSparsity pattern(g);
-///   TangentScatter K(pattern);  K.add(element_nodes, Ke);
+///   BlockMatrix K(pattern);
+///   TangentScatter scatter(K);  scatter.add(element_nodes, Ke);
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -25,6 +30,7 @@
 namespace heddle::full {
 
 inline constexpr int kBlock = 9;
+inline constexpr int kBlockArea = kBlock * kBlock;
 
 /// The node graph: which nodes are coupled by some element.
 class CouplingGraph {
@@ -42,56 +48,92 @@ class CouplingGraph {
   std::vector<std::size_t> clique_begin_{0};  // where each clique starts in clique_nodes_, and the end
 };
 
-struct BlockRef {
-  std::int64_t base = -1;   ///< index of entry (9i, 9j) in the value array; -1 when absent
-  std::int64_t stride = 0;  ///< distance between consecutive columns of the block
-};
-
+/// The block structure of a coupling graph: symmetric, every diagonal block present.
 class BlockSparsity {
  public:
   explicit BlockSparsity(const CouplingGraph& graph);
+  /// The node graph of a square matrix's stored entries (symmetrized), for matrices assembled
+  /// elsewhere (tests, the linear solver's scalar entry point). Its size must be a multiple of 9.
+  static BlockSparsity of_pattern(const Eigen::SparseMatrix<double>& A);
 
-  int node_count() const { return static_cast<int>(neighbours_.size()); }
+  int node_count() const { return static_cast<int>(column_start_.size()) - 1; }
   int dof_count() const { return kBlock * node_count(); }
-  /// Where block (row node i, column node j) lives; base == -1 if the nodes are not coupled.
-  BlockRef block(int i, int j) const;
-  /// A matrix with this structure and zero values.
-  Eigen::SparseMatrix<double> make_matrix() const;
-  /// Identifies the structure: equal revisions mean equal patterns (for symbolic reuse).
+  int block_count() const { return column_start_.back(); }
+  /// Index of block (row node i, column node j); -1 if the nodes are not coupled.
+  int block_index(int i, int j) const;
+  /// Blocks column_start()[j] .. column_start()[j + 1] - 1 make block column j; rows()[k] is the
+  /// row node of block k.
+  std::span<const int> column_start() const { return column_start_; }
+  std::span<const int> rows() const { return rows_; }
+  /// The index of block (j, i) for block k = (i, j).
+  int mirror(int k) const { return mirror_[k]; }
+  /// Identifies the structure: equal fingerprints mean equal patterns (for symbolic reuse).
   std::uint64_t fingerprint() const { return fingerprint_; }
 
  private:
-  std::vector<std::vector<int>> neighbours_;  // sorted rows per column node
-  std::vector<std::int64_t> column_offset_;   // value index of column 9j
+  BlockSparsity() = default;
+  void finish();  // mirror_ and fingerprint_ from column_start_ and rows_
+
+  std::vector<int> column_start_{0};
+  std::vector<int> rows_;
+  std::vector<int> mirror_;
   std::uint64_t fingerprint_ = 0;
 };
 
-/// Accumulates element matrices into the values of a matrix that has the BlockSparsity's structure.
+/// Values on a BlockSparsity (which must outlive it), with the record of the blocks written.
+class BlockMatrix {
+ public:
+  BlockMatrix() = default;
+  explicit BlockMatrix(const BlockSparsity& pattern);
+  /// The values of a scalar matrix whose pattern has this structure (BlockSparsity::of_pattern);
+  /// every block holding a nonzero entry counts as written.
+  BlockMatrix(const BlockSparsity& pattern, const Eigen::SparseMatrix<double>& A);
+
+  const BlockSparsity& pattern() const { return *pattern_; }
+  int dof_count() const { return pattern_->dof_count(); }
+  double* block(int k) { return values_.data() + static_cast<std::size_t>(kBlockArea) * k; }
+  const double* values() const { return values_.data(); }
+  double* values() { return values_.data(); }
+  /// Entry (row, col) of block k, column-major.
+  double& at(int k, int row, int col) { return block(k)[kBlock * col + row]; }
+  bool written(int k) const { return written_[k] != 0; }
+  void mark_written(int k) { written_[k] = 1; }
+  /// Zeroes the blocks written since the last clear and forgets them: all values are zero after.
+  void clear();
+  /// The scalar matrix (CSC, every block of the pattern stored whole).
+  Eigen::SparseMatrix<double> to_sparse() const;
+
+ private:
+  const BlockSparsity* pattern_ = nullptr;
+  std::vector<double> values_;
+  std::vector<unsigned char> written_;
+};
+
+/// Accumulates element matrices into a BlockMatrix.
 class TangentScatter {
  public:
-  TangentScatter(const BlockSparsity& pattern, Eigen::SparseMatrix<double>& matrix);
+  explicit TangentScatter(BlockMatrix& matrix) : matrix_(matrix) {}
   /// Adds a dense (9 n) x (9 n) matrix coupling the n given nodes.
   template <class Matrix>
   void add(std::span<const int> nodes, const Matrix& Ke);
   /// Adds a 9 x 9 block at (row node i, column node j); the block must be in the pattern.
   template <class Matrix>
   void add_block(int i, int j, const Matrix& block, int row0 = 0, int col0 = 0);
-  const BlockSparsity& pattern() const { return pattern_; }
+  const BlockSparsity& pattern() const { return matrix_.pattern(); }
 
  private:
-  const BlockSparsity& pattern_;
-  double* values_;
+  BlockMatrix& matrix_;
 };
 
 template <class Matrix>
 void TangentScatter::add_block(int i, int j, const Matrix& Ke, int row0, int col0) {
-  const BlockRef ref = pattern_.block(i, j);
-  assert(ref.base >= 0 && "TangentScatter: block outside the pattern");
-  for (int b = 0; b < kBlock; ++b) {
-    double* column = values_ + ref.base + b * ref.stride;
+  const int k = matrix_.pattern().block_index(i, j);
+  assert(k >= 0 && "TangentScatter: block outside the pattern");
+  double* v = matrix_.block(k);
+  for (int b = 0; b < kBlock; ++b)
     for (int a = 0; a < kBlock; ++a)
-      column[a] += Ke(row0 + a, col0 + b);
-  }
+      v[kBlock * b + a] += Ke(row0 + a, col0 + b);
+  matrix_.mark_written(k);
 }
 
 template <class Matrix>
@@ -101,5 +143,29 @@ void TangentScatter::add(std::span<const int> nodes, const Matrix& Ke) {
     for (int p = 0; p < n; ++p)
       add_block(nodes[p], nodes[q], Ke, kBlock * p, kBlock * q);
 }
+
+/// A subset of a BlockMatrix's blocks that is itself a block matrix (the linear solver's pruned
+/// tangent): block column j holds the blocks start[j] .. start[j + 1] - 1, with row nodes rows[p]
+/// (increasing) and values at values + 81 * ids[p] of the BlockMatrix.
+struct BlockView {
+  std::vector<int> start{0};
+  std::vector<int> rows;
+  std::vector<int> ids;
+  std::uint64_t fingerprint = 0;  ///< of start and rows (not ids): equal structures, equal fingerprints
+
+  int node_count() const { return static_cast<int>(start.size()) - 1; }
+  int block_count() const { return static_cast<int>(rows.size()); }
+  /// Every block of a pattern.
+  static BlockView whole(const BlockSparsity& pattern);
+  /// fingerprint from start and rows.
+  void stamp();
+};
+
+/// A = the view v of `values` as a scalar CSC matrix, each block stored whole. With
+/// same_structure, A already has v's structure (from an earlier call) and only its values are set.
+void copy_to_sparse(const BlockView& v, const double* values, Eigen::SparseMatrix<double>& A,
+                    bool same_structure);
+/// y = A x for the view A of `values`.
+void multiply(const BlockView& A, const double* values, const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
 }  // namespace heddle::full

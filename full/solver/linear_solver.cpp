@@ -137,6 +137,76 @@ class ZeroPruner {
   Matrix B_;
 };
 
+/// The blocks of a BlockMatrix that are factorized: the diagonal ones, those written and their
+/// mirrors (the structure stays symmetric), and, within one Newton solve, every block kept before in
+/// it, also across a renewed pattern (a contact that opens for an iterate does not change the
+/// structure back and forth). Only the record of written blocks is read, never the values.
+class BlockPruner {
+ public:
+  const BlockView& update(const BlockMatrix& A) {
+    const BlockSparsity& p = A.pattern();
+    const auto start = p.column_start();
+    const auto rows = p.rows();
+    const bool same_source = keep_previous_ && source_ == p.fingerprint() &&
+                             kept_.size() == static_cast<std::size_t>(p.block_count());
+    bool grown = !same_source;
+    if (!same_source) {
+      // What the view kept so far in this solve, on the new pattern (both have sorted rows).
+      kept_.assign(p.block_count(), 0);
+      if (keep_previous_ && view_.node_count() == p.node_count())
+        for (int j = 0; j < p.node_count(); ++j) {
+          int k = start[j];
+          for (int q = view_.start[j]; q < view_.start[j + 1]; ++q) {
+            while (k < start[j + 1] && rows[k] < view_.rows[q])
+              ++k;
+            if (k < start[j + 1] && rows[k] == view_.rows[q]) kept_[k] = 1;
+          }
+        }
+      source_ = p.fingerprint();
+    }
+    for (int j = 0; j < p.node_count(); ++j)
+      for (int k = start[j]; k < start[j + 1]; ++k)
+        if (!kept_[k] && (rows[k] == j || A.written(k) || A.written(p.mirror(k)))) kept_[k] = 1, grown = true;
+    keep_previous_ = true;
+    if (!grown) return view_;  // the same blocks of the same pattern
+    view_.start.assign(1, 0), view_.rows.clear(), view_.ids.clear();
+    for (int j = 0; j < p.node_count(); ++j) {
+      for (int k = start[j]; k < start[j + 1]; ++k)
+        if (kept_[k]) view_.rows.push_back(rows[k]), view_.ids.push_back(k);
+      view_.start.push_back(static_cast<int>(view_.rows.size()));
+    }
+    view_.stamp();
+    return view_;
+  }
+  const BlockView& view() const { return view_; }
+  /// A Newton solve starts: the next structure is what is written then, whatever was kept before (so
+  /// that a solve does not depend on the ones before it, and a resumed run repeats an
+  /// uninterrupted one).
+  void restart() { keep_previous_ = false; }
+
+ private:
+  bool keep_previous_ = false;
+  std::uint64_t source_ = 0;         // the pattern kept_ refers to
+  std::vector<unsigned char> kept_;  // per block of that pattern
+  BlockView view_;
+};
+
+/// The blocks of a view as a scalar CSC matrix (each block stored whole); its pattern is built
+/// again only when the view's structure changes.
+class ScalarCopy {
+ public:
+  const Eigen::SparseMatrix<double>& update(const BlockView& v, const double* values) {
+    copy_to_sparse(v, values, A_, known_ && fingerprint_ == v.fingerprint);
+    fingerprint_ = v.fingerprint, known_ = true;
+    return A_;
+  }
+
+ private:
+  bool known_ = false;
+  std::uint64_t fingerprint_ = 0;
+  Eigen::SparseMatrix<double> A_;
+};
+
 /// KLU sparse LU (Davis & Palamadai Natarajan, ACM TOMS 37(3), 2010) of an unsymmetric matrix. The
 /// first factorization after restart() pivots; later ones of the same pattern (klu_refactor) keep its
 /// row order, at about half the cost, while the smallest pivot, relative to the largest (klu_rcond,
@@ -287,9 +357,14 @@ struct SparseLinearSolver::Impl {
   std::vector<int> mirror;
   std::uint64_t mirror_pattern = 0;
   ZeroPruner pruner;
+  BlockPruner blocks;                    // the kept blocks of the last BlockMatrix
+  const double* block_values = nullptr;  // its values
+  ScalarCopy scalar;                     // those blocks for the scalar methods
   BlockLU block;
   std::uint64_t block_pattern = 0;
   bool block_ready = false;
+  std::unique_ptr<BlockSparsity> converted_pattern;  // a scalar matrix taken as blocks
+  BlockMatrix converted;
   KluLU klu;
 
   /// out = A v for the A of the last unsymmetric factorization.
@@ -312,7 +387,41 @@ SparseLinearSolver::SparseLinearSolver() : impl_(std::make_unique<Impl>()) {
 }
 SparseLinearSolver::~SparseLinearSolver() = default;
 
-bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_fingerprint, bool symmetric) {
+bool SparseLinearSolver::factorize(const BlockMatrix& K, bool symmetric) {
+  Impl& s = *impl_;
+  const auto t_prune = Clock::now();
+  const BlockView& view = s.blocks.update(K);
+  s.block_values = K.values();
+  factorize_seconds += seconds_since(t_prune);
+  s.active = Method::none;
+  if (!symmetric && unsymmetric_method_ == Unsymmetric::automatic) {
+    if (timed_factor(
+            s.block_ready, s.block_pattern, view.fingerprint, *this, [&] { s.block.analyze(view); },
+            [&] { return s.block.factorize(view, s.block_values); })) {
+      s.active = Method::block_lu;
+      return true;
+    }
+    ++lu_fallbacks;  // a diagonal block of the Schur complement is singular: KLU pivots across blocks
+  }
+  const auto t_copy = Clock::now();
+  const Matrix& A = s.scalar.update(view, s.block_values);
+  factorize_seconds += seconds_since(t_copy);
+  return factorize_scalar(A, view.fingerprint, symmetric);
+}
+
+bool SparseLinearSolver::factorize(const Matrix& A, std::uint64_t fingerprint, bool symmetric) {
+  Impl& s = *impl_;
+  if (!symmetric && unsymmetric_method_ == Unsymmetric::automatic && A.rows() == A.cols() && A.rows() > 0 &&
+      A.rows() % kBlock == 0) {
+    s.converted_pattern = std::make_unique<BlockSparsity>(BlockSparsity::of_pattern(A));
+    s.converted = BlockMatrix(*s.converted_pattern, A);
+    return factorize(s.converted, false);
+  }
+  return factorize_scalar(A, fingerprint, symmetric);
+}
+
+bool SparseLinearSolver::factorize_scalar(const Matrix& full, std::uint64_t full_fingerprint,
+                                          bool symmetric) {
   Impl& s = *impl_;
   const auto t_prune = Clock::now();
   const std::uint64_t fingerprint = s.pruner.update(full, full_fingerprint);
@@ -325,7 +434,6 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
   if (!symmetric) {
     s.unsymmetric = &A;
     s.unsymmetric_pattern = fingerprint;
-    const bool use_block = unsymmetric_method_ == Unsymmetric::automatic && BlockLU::applicable(A);
     const bool use_klu =
         unsymmetric_method_ == Unsymmetric::klu || unsymmetric_method_ == Unsymmetric::automatic;
     const bool use_gmres = unsymmetric_method_ == Unsymmetric::gmres_on_symmetric_part;
@@ -349,15 +457,6 @@ bool SparseLinearSolver::factorize(const Matrix& full, std::uint64_t full_finger
         s.active = Method::ldlt_gmres;
         return true;
       }
-    }
-    if (use_block) {
-      if (timed_factor(
-              s.block_ready, s.block_pattern, fingerprint, *this, [&] { s.block.analyze(A); },
-              [&] { return s.block.factorize(A); })) {
-        s.active = Method::block_lu;
-        return true;
-      }
-      ++lu_fallbacks;  // a diagonal block of the Schur complement is singular: KLU pivots across blocks
     }
     if (use_klu && s.klu.factorize(A, fingerprint, *this)) {
       s.active = Method::klu;
@@ -436,7 +535,7 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       y = b;
       s.block.solve(y);
       const LinearOperator apply_A = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-        s.multiply(v, out);
+        multiply(s.blocks.view(), s.block_values, v, out);
       };
       double residual = std::numeric_limits<double>::infinity();
       const bool ok = y.allFinite() && refine(
@@ -450,6 +549,8 @@ Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) {
       if (ok && y.allFinite() && residual <= kBlockTolerance * b.norm()) break;
       ++lu_fallbacks;
       solve_seconds += seconds_since(t0);
+      s.unsymmetric = &s.scalar.update(s.blocks.view(), s.block_values);
+      s.unsymmetric_pattern = s.blocks.view().fingerprint;
       if (!s.klu.factorize(*s.unsymmetric, s.unsymmetric_pattern, *this)) return solve_by_umfpack();
       s.active = Method::klu;
       return solve(b);
@@ -484,6 +585,7 @@ void SparseLinearSolver::forget_failures() {
   impl_->indefinite_seen = false;
   impl_->klu.restart();
   impl_->pruner.restart();
+  impl_->blocks.restart();
 }
 
 const char* SparseLinearSolver::method() const {

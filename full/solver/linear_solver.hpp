@@ -22,18 +22,27 @@
 /// converges in a handful of iterations while few contacts slide, and in 17 to 25 where many do.
 /// Unsymmetric::klu and ::umfpack use that LU alone.
 ///
-/// Before factorizing, entries stored as zero together with their mirror are dropped (the pattern
-/// holds the blocks of every contact element, and an open contact's are zero): on interlock-28's
-/// column 4 that leaves 58 % of the stored entries and a quarter of the LDLᵀ's flops. The symbolic
-/// analyses are kept while the pattern of what is left is unchanged.
+/// The tangent comes as a BlockMatrix (block_sparsity.hpp). Its pattern holds the blocks of every
+/// contact element, and an open contact writes none: only the blocks written, their mirrors and the
+/// diagonal ones are factorized (on interlock-28's column 4, 58 % of the pattern's entries), and
+/// within one Newton solve every block kept before stays kept, so that a contact opening for an
+/// iterate does not change the structure back and forth. The symbolic analyses are kept while the
+/// structure of what is kept is unchanged. The block LU works on those blocks in place; the scalar
+/// methods (and the fallbacks) get them as a CSC matrix, from which entries stored as zero together
+/// with their mirror are dropped too.
+///
+/// A scalar CSC matrix can be given instead (any pattern; structurally symmetric for GMRES);
+/// Unsymmetric::automatic then takes it as 9 × 9 blocks when its size allows.
 ///
 /// Example:
 ///   SparseLinearSolver ls;
-///   if (ls.factorize(K, pattern.fingerprint(), /*symmetric=*/true)) dx = ls.solve(-r);
+///   if (ls.factorize(K, /*symmetric=*/true)) dx = ls.solve(-r);
 
 #include <Eigen/SparseCore>
 #include <cstdint>
 #include <memory>
+
+#include "full/solver/block_sparsity.hpp"
 
 namespace heddle::full {
 
@@ -47,10 +56,13 @@ class SparseLinearSolver {
   SparseLinearSolver(const SparseLinearSolver&) = delete;
   SparseLinearSolver& operator=(const SparseLinearSolver&) = delete;
 
-  /// Numeric factorization of A (and symbolic analysis when the pattern is new). Returns false when A
-  /// is numerically singular for every method tried; the caller treats that as a failed iteration.
-  /// A must have a structurally symmetric pattern and must stay alive and unchanged until the last
-  /// solve() with this factorization (the unsymmetric path applies A in GMRES).
+  /// Numeric factorization of the tangent A (and symbolic analysis when the structure of its kept
+  /// blocks is new). Returns false when A is numerically singular for every method tried; the caller
+  /// treats that as a failed iteration. A must stay alive and unchanged until the last solve() with
+  /// this factorization (refinement applies it).
+  bool factorize(const BlockMatrix& A, bool symmetric);
+  /// The same for a scalar matrix; `fingerprint` identifies its pattern (equal fingerprints, equal
+  /// patterns) for the reuse of symbolic analyses.
   bool factorize(const Eigen::SparseMatrix<double>& A, std::uint64_t fingerprint, bool symmetric);
   /// Solves A y = b with the last successful factorization.
   Eigen::VectorXd solve(const Eigen::VectorXd& b);
@@ -73,6 +85,8 @@ class SparseLinearSolver {
 
  private:
   struct Impl;
+  /// The scalar methods on A (the block LU excepted).
+  bool factorize_scalar(const Eigen::SparseMatrix<double>& A, std::uint64_t fingerprint, bool symmetric);
   std::unique_ptr<Impl> impl_;
   Unsymmetric unsymmetric_method_ = Unsymmetric::automatic;
 };

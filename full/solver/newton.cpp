@@ -44,7 +44,7 @@ void NewtonSolver::ensure_pattern() {
   for (const Term* t : problem_.terms())
     t->declare_coupling(graph);
   pattern_ = std::make_unique<BlockSparsity>(graph);
-  K_ = pattern_->make_matrix();
+  K_ = BlockMatrix(*pattern_);
   revisions_ = std::move(revisions);
   index_entries();
   timings_.pattern_seconds += seconds_since(t0);
@@ -52,15 +52,27 @@ void NewtonSolver::ensure_pattern() {
 
 void NewtonSolver::index_entries() {
   free_diagonal_.clear(), fixed_entries_.clear();
-  const int* outer = K_.outerIndexPtr();
-  const int* inner = K_.innerIndexPtr();
-  for (int j = 0; j < K_.outerSize(); ++j) {
-    const bool column_fixed = problem_.is_prescribed(j);
-    for (int k = outer[j]; k < outer[j + 1]; ++k) {
-      if (inner[k] == j && !column_fixed) free_diagonal_.emplace_back(j, k);
-      if (column_fixed || problem_.is_prescribed(inner[k])) fixed_entries_.emplace_back(k, inner[k] == j);
+  const auto start = pattern_->column_start();
+  const auto rows = pattern_->rows();
+  const int n = pattern_->node_count();
+  std::vector<unsigned char> node_fixed(n, 0);  // some DOF of the node is prescribed
+  for (const PrescribedDof& p : problem_.prescribed())
+    node_fixed[p.dof / kBlock] = 1;
+  for (int j = 0; j < n; ++j)
+    for (int k = start[j]; k < start[j + 1]; ++k) {
+      const int i = rows[k];
+      if (i != j && !node_fixed[i] && !node_fixed[j]) continue;
+      for (int b = 0; b < kBlock; ++b) {
+        const int col = kBlock * j + b;
+        const bool column_fixed = problem_.is_prescribed(col);
+        for (int a = 0; a < kBlock; ++a) {
+          const int row = kBlock * i + a;
+          const std::size_t v = static_cast<std::size_t>(kBlockArea) * k + kBlock * b + a;
+          if (row == col && !column_fixed) free_diagonal_.emplace_back(col, v);
+          if (column_fixed || problem_.is_prescribed(row)) fixed_entries_.emplace_back(v, row == col);
+        }
+      }
     }
-  }
   indexed_prescribed_ = problem_.prescribed().size();
 }
 
@@ -75,9 +87,9 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
   }
   ensure_pattern();
   if (indexed_prescribed_ != problem_.prescribed().size()) index_entries();
-  double* values = K_.valuePtr();
-  std::fill(values, values + K_.nonZeros(), 0.0);
-  TangentScatter scatter(*pattern_, K_);
+  K_.clear();
+  double* values = K_.values();
+  TangentScatter scatter(K_);
   for (const Term* t : problem_.terms())
     t->assemble(x, lambda, r, &scatter);
 
@@ -101,10 +113,15 @@ void NewtonSolver::assemble(const Eigen::VectorXd& x, double lambda, Eigen::Vect
     const double shift =
         settings_.director_shift * (director_count > 0 ? director_sum / director_count : 0.0);
     for (const auto& [j, k] : free_diagonal_)
-      if (j % kBlock >= 3) values[k] += shift;
+      if (j % kBlock >= 3) values[k] += shift, K_.mark_written(static_cast<int>(k / kBlockArea));
   }
   for (const auto& [k, diagonal] : fixed_entries_)
-    values[k] = diagonal ? scale : 0.0;
+    if (diagonal) {
+      values[k] = scale;
+      K_.mark_written(static_cast<int>(k / kBlockArea));
+    } else {
+      values[k] = 0.0;
+    }
   ++timings_.assemblies;
   timings_.assembly_seconds += seconds_since(t0);
 }
@@ -259,7 +276,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
 
     for (const PrescribedDof& p : problem_.prescribed())
       r[p.dof] = 0;
-    if (!linear_.factorize(K_, pattern_->fingerprint(), symmetric)) {
+    if (!linear_.factorize(K_, symmetric)) {
       res.status = NewtonStatus::singular;
       return res;
     }

@@ -153,13 +153,13 @@ class NewtonSolver {
   NewtonSettings settings_;
   std::vector<std::uint64_t> revisions_;
   std::unique_ptr<BlockSparsity> pattern_;
-  Eigen::SparseMatrix<double> K_;
+  BlockMatrix K_;
   // Per pattern (and set of prescribed DOFs): where each free column's diagonal entry is in K_'s
   // values, and which entries have a prescribed row or column (the diagonal ones flagged), so that
   // a tangent's prescribed rows and columns are set without a pass over all its entries.
-  std::vector<std::pair<int, int>> free_diagonal_;   // (column, value index)
-  std::vector<std::pair<int, bool>> fixed_entries_;  // (value index, on the diagonal)
-  std::size_t indexed_prescribed_ = 0;               // problem_.prescribed().size() when indexed
+  std::vector<std::pair<int, std::size_t>> free_diagonal_;   // (column, value index)
+  std::vector<std::pair<std::size_t, bool>> fixed_entries_;  // (value index, on the diagonal)
+  std::size_t indexed_prescribed_ = 0;                       // problem_.prescribed().size() when indexed
   SparseLinearSolver linear_;
   SolverTimings timings_;
   double roundoff_force_ = 0;  // residual level that round-off alone produces [N]

@@ -19,11 +19,11 @@ inline Eigen::MatrixXd dense_tangent(const full::Term& t, int n_nodes, const Eig
     g.add_clique(one);
   }
   full::BlockSparsity pattern(g);
-  Eigen::SparseMatrix<double> K = pattern.make_matrix();
-  full::TangentScatter scatter(pattern, K);
+  full::BlockMatrix K(pattern);
+  full::TangentScatter scatter(K);
   Eigen::VectorXd r = Eigen::VectorXd::Zero(x.size());
   t.assemble(x, 1, r, &scatter);
-  return Eigen::MatrixXd(K);
+  return Eigen::MatrixXd(K.to_sparse());
 }
 
 }  // namespace heddle::test

@@ -232,3 +232,59 @@ TEST_CASE("linear solver: couplings stored as zeros are left out of the factoriz
     CHECK(relative_error(B, ls.solve(b), b) < 1e-9);
   }
 }
+
+TEST_CASE("linear solver: a block tangent's unwritten blocks are left out, and stay in once kept") {
+  // A chain of 6 nodes (elements {i, i + 1}) and two declared couplings that no element writes
+  // unless asked (open contacts): {0, 3} and {2, 5}.
+  using heddle::full::BlockMatrix;
+  using heddle::full::BlockSparsity;
+  using heddle::full::CouplingGraph;
+  using heddle::full::TangentScatter;
+  const int nodes = 6;
+  CouplingGraph graph(nodes);
+  for (int i = 0; i + 1 < nodes; ++i)
+    graph.add_clique(std::vector<int>{i, i + 1});
+  graph.add_clique(std::vector<int>{0, 3});
+  graph.add_clique(std::vector<int>{2, 5});
+  const BlockSparsity pattern(graph);
+  BlockMatrix K(pattern);
+  auto assemble = [&](bool contact_03, bool contact_25) {
+    K.clear();
+    TangentScatter scatter(K);
+    for (int i = 0; i + 1 < nodes; ++i) {
+      Eigen::MatrixXd Ke = Eigen::MatrixXd::Zero(18, 18);
+      for (int a = 0; a < 9; ++a) {
+        const double k = 1.0 + 0.1 * a + i;
+        Ke(a, a) = Ke(9 + a, 9 + a) = 1.3 * k;
+        Ke(a, 9 + a) = -k + 0.05 * k, Ke(9 + a, a) = -k - 0.05 * k;  // a skew part: friction-like
+        Ke(a, (a + 1) % 9) = 0.1;
+      }
+      scatter.add(std::vector<int>{i, i + 1}, Ke);
+    }
+    const Eigen::MatrixXd Kc = 0.5 * Eigen::MatrixXd::Identity(18, 18) - 0.2 * Eigen::MatrixXd::Ones(18, 18);
+    if (contact_03) scatter.add(std::vector<int>{0, 3}, Kc);
+    if (contact_25) scatter.add(std::vector<int>{2, 5}, Kc);
+  };
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(9 * nodes, -1.0, 2.0);
+  SparseLinearSolver ls;
+  auto check = [&] {
+    REQUIRE(ls.factorize(K, false));
+    CHECK(std::string(ls.method()) == "block LU");
+    CHECK(relative_error(K.to_sparse(), ls.solve(b), b) < 1e-12);
+  };
+  assemble(false, false);
+  check();
+  CHECK(ls.analyses == 1);
+  assemble(true, false);  // a contact closes: a new structure
+  check();
+  CHECK(ls.analyses == 2);
+  assemble(false, false);  // it opens again within the solve: its blocks stay, as zeros
+  check();
+  CHECK(ls.analyses == 2);
+  ls.forget_failures();  // a new Newton solve: what is written now, nothing kept from before
+  check();
+  CHECK(ls.analyses == 3);
+  assemble(false, true);
+  check();
+  CHECK(ls.analyses == 4);
+}

@@ -42,8 +42,8 @@ TEST_CASE("end moment tangent matches central differences and is symmetric", "[f
   BlockSparsity pattern(g);
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd x = X + heddle::test::random_vector<Eigen::Dynamic>(9, 0.2);
-    Eigen::SparseMatrix<double> K = pattern.make_matrix();
-    TangentScatter scatter(pattern, K);
+    BlockMatrix K(pattern);
+    TangentScatter scatter(K);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(9);
     term.assemble(x, 0.8, r, &scatter);
     Eigen::MatrixXd Kfd(9, 9);
@@ -55,7 +55,7 @@ TEST_CASE("end moment tangent matches central differences and is symmetric", "[f
       term.assemble(xm, 0.8, rm, nullptr);
       Kfd.col(j) = (rp - rm) / 2e-6;
     }
-    const Eigen::MatrixXd Kd(K);
+    const Eigen::MatrixXd Kd(K.to_sparse());
     CHECK((Kd - Kfd).norm() <= 1e-6 * Kd.norm());
     CHECK((Kd - Kd.transpose()).norm() <= 1e-12 * Kd.norm());
   }
