@@ -235,7 +235,7 @@ void BlockLU::solve(Eigen::VectorXd& b) const {
     const SegmentMap yj(y.data() + kN * j);
     for (int l = cj.lower_begin; l < cj.lower_end; ++l)
       SegmentMap(y.data() + kN * lower_rows_[l]).noalias() -=
-          ConstBlockMap(v + cj.lower + kArea * (l - cj.lower_begin)) * yj;
+          ConstBlockMap(v + cj.lower + kArea * (l - cj.lower_begin)).lazyProduct(yj);
   }
   for (int k = nodes_ - 1; k >= 0; --k) {  // U x = y, by columns
     const Column& ck = columns_[k];
@@ -243,7 +243,7 @@ void BlockLU::solve(Eigen::VectorXd& b) const {
     const SegmentMap xk(y.data() + kN * k);
     for (int u = ck.upper_begin; u < ck.upper_end; ++u)
       SegmentMap(y.data() + kN * upper_rows_[u]).noalias() -=
-          ConstBlockMap(v + ck.upper + kArea * (u - ck.upper_begin)) * xk;
+          ConstBlockMap(v + ck.upper + kArea * (u - ck.upper_begin)).lazyProduct(xk);
   }
   for (int k = 0; k < nodes_; ++k)
     std::copy_n(y.data() + kN * k, kN, b.data() + static_cast<std::ptrdiff_t>(kN) * perm_[k]);

@@ -132,6 +132,13 @@ void BlockMatrix::clear() {
     }
 }
 
+void BlockMatrix::reset(const BlockSparsity& pattern) {
+  clear();  // every value zero (the old pattern is not needed for that)
+  pattern_ = &pattern;
+  values_.resize(static_cast<std::size_t>(kBlockArea) * pattern.block_count(), 0.0);
+  written_.assign(pattern.block_count(), 0);
+}
+
 Eigen::SparseMatrix<double> BlockMatrix::to_sparse() const {
   Eigen::SparseMatrix<double> A;
   copy_to_sparse(BlockView::whole(*pattern_), values(), A, false);
@@ -186,7 +193,7 @@ void multiply(const BlockView& A, const double* values, const Eigen::VectorXd& x
     const Segment xj = x.segment<kBlock>(kBlock * j);
     for (int p = A.start[j]; p < A.start[j + 1]; ++p)
       y.segment<kBlock>(kBlock * A.rows[p]).noalias() +=
-          Eigen::Map<const Block>(values + static_cast<std::size_t>(kBlockArea) * A.ids[p]) * xj;
+          Eigen::Map<const Block>(values + static_cast<std::size_t>(kBlockArea) * A.ids[p]).lazyProduct(xj);
   }
 }
 

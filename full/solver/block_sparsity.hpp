@@ -100,6 +100,9 @@ class BlockMatrix {
   void mark_written(int k) { written_[k] = 1; }
   /// Zeroes the blocks written since the last clear and forgets them: all values are zero after.
   void clear();
+  /// A zero matrix on another pattern (which must outlive it), in the storage of this one: only the
+  /// blocks written are zeroed, and memory is allocated only when the new pattern is larger.
+  void reset(const BlockSparsity& pattern);
   /// The scalar matrix (CSC, every block of the pattern stored whole).
   Eigen::SparseMatrix<double> to_sparse() const;
 

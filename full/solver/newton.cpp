@@ -43,8 +43,9 @@ void NewtonSolver::ensure_pattern() {
   CouplingGraph graph(problem_.dof_count() / kBlock);
   for (const Term* t : problem_.terms())
     t->declare_coupling(graph);
-  pattern_ = std::make_unique<BlockSparsity>(graph);
-  K_ = BlockMatrix(*pattern_);
+  auto pattern = std::make_unique<BlockSparsity>(graph);
+  K_.reset(*pattern);
+  pattern_ = std::move(pattern);
   revisions_ = std::move(revisions);
   index_entries();
   timings_.pattern_seconds += seconds_since(t0);
