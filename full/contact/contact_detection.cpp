@@ -106,12 +106,14 @@ class PolylineBoxes {
   int first() const { return k0_; }
   int last() const { return k1_; }
 
-  // Chain parameter k + t of the nearest point (k0 when the polyline has no segment).
-  double nearest(const Eigen::Vector3d& q) const {
+  // Chain parameter k + t of the nearest point (k0 when the polyline has no segment), and its
+  // distance to q (infinite when there is no segment).
+  std::pair<double, double> nearest_with_distance(const Eigen::Vector3d& q) const {
     Best best{k0_, 0.0, std::numeric_limits<double>::infinity()};
     if (k1_ > k0_) search(0, k0_, k1_, q, best);
-    return best.k + best.t;
+    return {best.k + best.t, std::sqrt(best.d2)};
   }
+  double nearest(const Eigen::Vector3d& q) const { return nearest_with_distance(q).first; }
 
  private:
   struct Best {
@@ -162,11 +164,15 @@ class PolylineBoxes {
 // starting element (through `boxes` when they cover the same nodes), then Newton on each candidate
 // element's quadratic axis with exact derivatives (r_ξ, r_ξξ), ξ clamped to the element and to
 // [p0, p1].
+/// `start`, when not NaN, is that polyline point (PolylineBoxes::nearest of q over the same nodes).
 double project(const BeamModel& m, const Beam& beam, const Eigen::VectorXd& x, const Eigen::Vector3d& q,
-               double p0, double p1, const PolylineBoxes* boxes = nullptr) {
+               double p0, double p1, const PolylineBoxes* boxes = nullptr,
+               double start = std::numeric_limits<double>::quiet_NaN()) {
   double best = p0, best_d = std::numeric_limits<double>::infinity();
   const int k0 = static_cast<int>(std::floor(p0)), k1 = static_cast<int>(std::ceil(p1));
-  if (boxes && boxes->first() == k0 && boxes->last() == k1 && k1 > k0) {
+  if (!std::isnan(start)) {
+    best = start;
+  } else if (boxes && boxes->first() == k0 && boxes->last() == k1 && k1 > k0) {
     best = boxes->nearest(q);
   } else {
     for (int k = k0; k < k1; ++k) {
@@ -604,11 +610,41 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
     // reach plus half the distance to its farther neighbour: the closest approach of a crossing lies
     // within half a sample interval of such a sample (on a rod sampled every 2.5 mm, a yarn crossing
     // between two samples was otherwise not seen at all). The pair refined from it decides.
+    //
+    // Most samples of a zone are far from B (two yarns of a column side by side, a yarn passing
+    // another heddle's rod), and the keep test below cannot take them: one whose distance exceeds
+    // reach + h_max / 2 (h_max the largest distance between neighbouring samples) is neither kept
+    // nor keeps a neighbour from being the nearer one. Its projection on B is skipped when a lower
+    // bound of its distance already says so: B's axis lies within sag_b of its node polyline (a
+    // quadratic element's axis leaves the chord between two of its nodes by at most
+    // |r0 − 2 r1 + r2| / 8), so the polyline's distance minus sag_b bounds the axis distance from
+    // below, and so does such a bound at an earlier sample minus the distance between the two
+    // samples. The samples kept, and so the points, are those of projecting every sample.
     std::vector<Eigen::Vector3d> ra(samples);
     std::vector<double> pb(samples), dist(samples);
+    double h_max = 0;
     for (int i = 0; i < samples; ++i) {
       ra[i] = axis_at(model, A, x, double(first_sample + i) / per_node).r;
-      pb[i] = project(model, B, x, ra[i], q0, q1, &b_boxes);
+      if (i > 0) h_max = std::max(h_max, (ra[i] - ra[i - 1]).norm());
+    }
+    double sag_b = 0;
+    for (int e = static_cast<int>(q0) / 2; e < static_cast<int>(B.elements.size()) && 2 * e < q1; ++e) {
+      const auto& en = model.elements()[B.elements[e]].nodes;
+      sag_b = std::max(
+          sag_b,
+          (x.segment<3>(9 * en[0]) - 2 * x.segment<3>(9 * en[1]) + x.segment<3>(9 * en[2])).norm() / 8);
+    }
+    // (No bound without a polyline segment: a one-node window is projected as it is.)
+    const double far = q1 > q0 ? reach + 0.5 * h_max : std::numeric_limits<double>::infinity();
+    int anchor = -1;          // the last sample whose polyline distance was computed
+    double anchor_bound = 0;  // its lower bound of the axis distance
+    for (int i = 0; i < samples; ++i) {
+      dist[i] = std::numeric_limits<double>::infinity();
+      if (anchor >= 0 && anchor_bound - (ra[i] - ra[anchor]).norm() > far) continue;
+      const auto [start, polyline_distance] = b_boxes.nearest_with_distance(ra[i]);
+      anchor = i, anchor_bound = polyline_distance - sag_b;
+      if (anchor_bound > far) continue;
+      pb[i] = project(model, B, x, ra[i], q0, q1, &b_boxes, q1 > q0 ? start : std::nan(""));
       dist[i] = (axis_at(model, B, x, pb[i]).r - ra[i]).norm();
     }
     std::vector<Sample> run;
