@@ -202,12 +202,10 @@ bool BlockLU::factorize(const BlockView& A, const double* a) {
     // Left-looking: U_jk is final once the columns j' < j have been applied to it.
     for (int u = col.upper_begin; u < col.upper_end; ++u) {
       const int j = upper_rows_[u];
-      const ConstBlockMap Ujk(v + col.upper + kArea * (u - col.upper_begin));
+      const double* Ujk = v + col.upper + kArea * (u - col.upper_begin);
       const Column& cj = columns_[j];
-      for (int l = cj.lower_begin; l < cj.lower_end; ++l) {
-        const ConstBlockMap Lij(v + cj.lower + kArea * (l - cj.lower_begin));
-        BlockMap(v + where[lower_rows_[l]]).noalias() -= Lij.lazyProduct(Ujk);  // not Eigen's GEMM path
-      }
+      for (int l = cj.lower_begin; l < cj.lower_end; ++l)
+        subtract_block_product(v + cj.lower + kArea * (l - cj.lower_begin), Ujk, v + where[lower_rows_[l]]);
     }
     Segment scale = ConstBlockMap(v + col.diagonal).cwiseAbs().colwise().maxCoeff().transpose();
     for (int l = col.lower_begin; l < col.lower_end; ++l)
@@ -228,22 +226,19 @@ void BlockLU::solve(Eigen::VectorXd& b) const {
   std::vector<double> y(static_cast<std::size_t>(kN) * nodes_);
   for (int k = 0; k < nodes_; ++k)
     std::copy_n(b.data() + static_cast<std::ptrdiff_t>(kN) * perm_[k], kN, y.data() + kN * k);
-  using SegmentMap = Eigen::Map<Segment>;
   const double* v = values_.data();
   for (int j = 0; j < nodes_; ++j) {  // L y = b, L block unit lower, by columns
     const Column& cj = columns_[j];
-    const SegmentMap yj(y.data() + kN * j);
     for (int l = cj.lower_begin; l < cj.lower_end; ++l)
-      SegmentMap(y.data() + kN * lower_rows_[l]).noalias() -=
-          ConstBlockMap(v + cj.lower + kArea * (l - cj.lower_begin)).lazyProduct(yj);
+      add_block_product(v + cj.lower + kArea * (l - cj.lower_begin), y.data() + kN * j,
+                        y.data() + kN * lower_rows_[l], -1);
   }
   for (int k = nodes_ - 1; k >= 0; --k) {  // U x = y, by columns
     const Column& ck = columns_[k];
     solve_diagonal(v + ck.diagonal, pivots_.data() + static_cast<std::size_t>(kN) * k, y.data() + kN * k);
-    const SegmentMap xk(y.data() + kN * k);
     for (int u = ck.upper_begin; u < ck.upper_end; ++u)
-      SegmentMap(y.data() + kN * upper_rows_[u]).noalias() -=
-          ConstBlockMap(v + ck.upper + kArea * (u - ck.upper_begin)).lazyProduct(xk);
+      add_block_product(v + ck.upper + kArea * (u - ck.upper_begin), y.data() + kN * k,
+                        y.data() + kN * upper_rows_[u], -1);
   }
   for (int k = 0; k < nodes_; ++k)
     std::copy_n(y.data() + kN * k, kN, b.data() + static_cast<std::ptrdiff_t>(kN) * perm_[k]);

@@ -186,15 +186,11 @@ void copy_to_sparse(const BlockView& v, const double* values, Eigen::SparseMatri
 }
 
 void multiply(const BlockView& A, const double* values, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  using Block = Eigen::Matrix<double, kBlock, kBlock>;
-  using Segment = Eigen::Matrix<double, kBlock, 1>;
   y.setZero(x.size());
-  for (int j = 0; j < A.node_count(); ++j) {
-    const Segment xj = x.segment<kBlock>(kBlock * j);
+  for (int j = 0; j < A.node_count(); ++j)
     for (int p = A.start[j]; p < A.start[j + 1]; ++p)
-      y.segment<kBlock>(kBlock * A.rows[p]).noalias() +=
-          Eigen::Map<const Block>(values + static_cast<std::size_t>(kBlockArea) * A.ids[p]).lazyProduct(xj);
-  }
+      add_block_product(values + static_cast<std::size_t>(kBlockArea) * A.ids[p], x.data() + kBlock * j,
+                        y.data() + kBlock * A.rows[p]);
 }
 
 }  // namespace heddle::full

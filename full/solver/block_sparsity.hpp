@@ -168,6 +168,28 @@ struct BlockView {
 /// same_structure, A already has v's structure (from an earlier call) and only its values are set.
 void copy_to_sparse(const BlockView& v, const double* values, Eigen::SparseMatrix<double>& A,
                     bool same_structure);
+/// y += s B x for a column-major 9 × 9 block B, column by column (axpys of length 9, which the
+/// compiler vectorizes; Eigen's fixed-size products took its general kernel or went row by row).
+inline void add_block_product(const double* __restrict B, const double* __restrict x, double* __restrict y,
+                              double s = 1) {
+  for (int c = 0; c < kBlock; ++c) {
+    const double xc = s * x[c];
+    for (int r = 0; r < kBlock; ++r)
+      y[r] += B[kBlock * c + r] * xc;
+  }
+}
+
+/// W -= L U for column-major 9 × 9 blocks, W distinct from L and U.
+inline void subtract_block_product(const double* __restrict L, const double* __restrict U,
+                                   double* __restrict W) {
+  for (int c = 0; c < kBlock; ++c)
+    for (int k = 0; k < kBlock; ++k) {
+      const double u = U[kBlock * c + k];
+      for (int r = 0; r < kBlock; ++r)
+        W[kBlock * c + r] -= L[kBlock * k + r] * u;
+    }
+}
+
 /// y = A x for the view A of `values`.
 void multiply(const BlockView& A, const double* values, const Eigen::VectorXd& x, Eigen::VectorXd& y);
 
