@@ -309,32 +309,43 @@ std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
     int ba, bb, ia, ib, k;
   };
   std::vector<Key> keys;
+  keys.reserve(pairs.size());
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
-    AxisSegment s = segs[pairs[k].first], t = segs[pairs[k].second];
-    if (s.beam > t.beam) std::swap(s, t);
-    keys.push_back({s.beam, t.beam, s.index, t.index, k});
+    const AxisSegment* s = &segs[pairs[k].first];
+    const AxisSegment* t = &segs[pairs[k].second];
+    if (s->beam > t->beam) std::swap(s, t);
+    keys.push_back({s->beam, t->beam, s->index, t->index, k});
   }
   auto before = [](const Key& p, const Key& q) {
     return std::tie(p.ba, p.bb, p.ia, p.ib) < std::tie(q.ba, q.bb, q.ia, q.ib);
   };
-  // The same order by one 64-bit integer per key where every field fits in 16 bits (a whole
-  // interlock-28 column: 40 beams, 231 nodes): a tenth of the detection's time went to the
-  // four-field comparisons.
-  const bool packable = std::all_of(keys.begin(), keys.end(), [](const Key& k) {
-    return std::max({k.ba, k.bb, k.ia, k.ib}) < (1 << 16) && std::min({k.ba, k.bb, k.ia, k.ib}) >= 0;
-  });
-  if (packable) {
-    std::vector<std::pair<std::uint64_t, int>> packed(keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      const Key& k = keys[i];
-      packed[i] = {(std::uint64_t(k.ba) << 48) | (std::uint64_t(k.bb) << 32) | (std::uint64_t(k.ia) << 16) |
-                       std::uint64_t(k.ib),
-                   static_cast<int>(i)};
-    }
-    std::sort(packed.begin(), packed.end());
+  // The broad phase gives the pairs sorted by segment, and the segments come beam by beam in chain
+  // order, so the keys arrive sorted by (ba, ia, bb, ib): within each run of one ba, a stable
+  // counting sort by bb gives (ba, bb, ia, ib) in linear time (a general sort of the keys was a
+  // tenth of the detection's time). Other input takes the general sort.
+  auto arrival = [](const Key& p, const Key& q) {
+    return std::tie(p.ba, p.ia, p.bb, p.ib) < std::tie(q.ba, q.ia, q.bb, q.ib);
+  };
+  int beam_count = 0;
+  for (const Key& k : keys)
+    beam_count = std::max({beam_count, k.ba + 1, k.bb + 1});
+  if (std::is_sorted(keys.begin(), keys.end(), arrival) &&
+      std::all_of(keys.begin(), keys.end(), [](const Key& k) { return k.ba >= 0 && k.bb >= 0; })) {
     std::vector<Key> sorted(keys.size());
-    for (std::size_t i = 0; i < packed.size(); ++i)
-      sorted[i] = keys[packed[i].second];
+    std::vector<std::size_t> count(static_cast<std::size_t>(beam_count) + 1);
+    for (std::size_t run = 0; run < keys.size();) {
+      std::size_t end = run;
+      while (end < keys.size() && keys[end].ba == keys[run].ba)
+        ++end;
+      std::fill(count.begin(), count.end(), 0);
+      for (std::size_t i = run; i < end; ++i)
+        ++count[keys[i].bb + 1];
+      for (std::size_t b = 1; b < count.size(); ++b)
+        count[b] += count[b - 1];
+      for (std::size_t i = run; i < end; ++i)
+        sorted[run + count[keys[i].bb]++] = keys[i];
+      run = end;
+    }
     keys = std::move(sorted);
   } else {
     std::sort(keys.begin(), keys.end(), before);
