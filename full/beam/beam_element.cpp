@@ -67,6 +67,28 @@ void add_material_tangent(const StrainJacobian& B, const SectionStiffness& D, Po
   }
 }
 
+/// A x for the 15 × 15 matrices of a section, column by column: Eigen's matrix-vector kernel for
+/// these was 2 % of a column run's profile.
+template <class Matrix>
+Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1> times(
+    const Matrix& A, const Eigen::Matrix<double, Matrix::ColsAtCompileTime, 1>& x) {
+  Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1> y =
+      Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1>::Zero();
+  for (int c = 0; c < A.cols(); ++c)
+    y += A.col(c) * x[c];
+  return y;
+}
+
+/// Aᵀ x, a dot product per column.
+template <class Matrix>
+Eigen::Matrix<double, Matrix::ColsAtCompileTime, 1> times_transposed(
+    const Matrix& A, const Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1>& x) {
+  Eigen::Matrix<double, Matrix::ColsAtCompileTime, 1> y;
+  for (int c = 0; c < A.cols(); ++c)
+    y[c] = A.col(c).dot(x);
+  return y;
+}
+
 }  // namespace
 
 BeamElementReference beam_element_reference(const ElementVector& X) {
@@ -90,7 +112,7 @@ PointValues beam_point_values(const ElementVector& x, const BeamElementReference
 
 StrainVector beam_stress_resultants(const ElementVector& x, const BeamElementReference& ref,
                                     const SectionStiffness& D, int g) {
-  return D * (director_strain(beam_point_values(x, ref, g)) - ref.strain[g]);
+  return times(D, StrainVector(director_strain(beam_point_values(x, ref, g)) - ref.strain[g]));
 }
 
 double beam_element_energy(const ElementVector& x, const BeamElementReference& ref,
@@ -113,8 +135,8 @@ void beam_element_residual_tangent(const ElementVector& x, const BeamElementRefe
     const double J = ref.jacobian[g], inv_jac = 1 / J;
     const PointValues v = point_values(x, s, inv_jac);
     const StrainJacobian B = director_strain_jacobian(v);
-    const StrainVector sigma = D * (director_strain(v) - ref.strain[g]);
-    const PointValues fv = J * (B.transpose() * sigma);
+    const StrainVector sigma = times(D, StrainVector(director_strain(v) - ref.strain[g]));
+    const PointValues fv = J * times_transposed(B, sigma);
     PointMatrix Kv;
     if (K) {
       const StrainVector& geometric = iteration_stress ? (*iteration_stress)[g] : sigma;
@@ -152,7 +174,8 @@ GaussStresses beam_linearized_stresses(const ElementVector& x, const ElementVect
     const double inv_jac = 1 / ref.jacobian[g];
     const PointValues v = point_values(x, s, inv_jac);
     const PointValues dv = point_values(dx, s, inv_jac);  // the map x -> v is linear
-    out[g] = D * (director_strain(v) - ref.strain[g] + director_strain_jacobian(v) * dv);
+    out[g] =
+        times(D, StrainVector(director_strain(v) - ref.strain[g] + times(director_strain_jacobian(v), dv)));
   }
   return out;
 }

@@ -187,7 +187,7 @@ AxisGap axis_gap(const ContactMap& map, const ContactVector& q, const Eigen::Vec
   }
   // Only at a true minimum of the distance in ξ (f_ξξ / side positive definite) do the points follow.
   if (nf == 1) {
-    if (m.side * A(0, 0) > 0) out.hess -= B.row(0).transpose() * B.row(0) / A(0, 0);
+    if (m.side * A(0, 0) > 0) out.hess.noalias() -= (B.row(0).transpose() / A(0, 0)) * B.row(0);
   } else if (m.side * A(0, 0) > 0 && A.determinant() > 0) {
     out.hess -= B.transpose() * A.inverse() * B;
   }
@@ -201,8 +201,7 @@ ContactResponse contact_residual_tangent(const ContactMap& map, const Eigen::Vec
                                          const Eigen::Vector3d& history_slip, const ContactLaws& laws,
                                          ContactVector& r, ContactMatrix* K) {
   ContactResponse out;
-  r.setZero();
-  if (K) K->setZero();
+  r.setZero();  // K is written only for a closed contact (contact_element.hpp)
   const Eigen::Vector3d d = map.relative_position(q);
   ContactVector dg;
   NormalLawValue normal;

@@ -95,7 +95,9 @@ struct ContactResponse {
 
 /// Residual (and tangent when K is not null) of one contact element at DOFs q (54, gathered through
 /// map.nodes), with q_start the same DOFs at the start of the step and u_hist the elastic slip
-/// carried from the last converged step (already in the tangent plane of n).
+/// carried from the last converged step (already in the tangent plane of n). An open contact
+/// (normal_force <= 0 in the response) contributes nothing: r is zero and K is not written (the
+/// caller skips it; zeroing the 54 x 54 matrix of every open contact was 1.5 % of a column run).
 ContactResponse contact_residual_tangent(const ContactMap& map, const Eigen::Vector3d& normal,
                                          const ContactVector& q, const ContactVector& q_start,
                                          const Eigen::Vector3d& history_slip, const ContactLaws& laws,
