@@ -351,8 +351,10 @@ std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
     std::sort(keys.begin(), keys.end(), before);
   }
   // Each key is joined with the later keys of its beam pair at (ia, ib + 1) and (ia + 1, ib − 1 to
-  // ib + 1), in sorted order, found by search: along two parallel yarns an index ia has dozens of
-  // candidates ib, and a scan of all of them was a tenth of a run (docs/benchmarks.md).
+  // ib + 1): along two parallel yarns an index ia has dozens of candidates ib, and a scan of all of
+  // them was a tenth of a run (docs/benchmarks.md). The first key at or after (ia + 1, ib − 1) does
+  // not go back as the keys go on (that target grows with the key), so one cursor finds it for all.
+  std::size_t next = 0;
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const Key& ki = keys[i];
     auto join = [&](std::size_t j) { parent[find(keys[j].k)] = find(ki.k); };
@@ -361,9 +363,10 @@ std::vector<Zone> proximity_zones(const std::vector<AxisSegment>& segs,
     };
     if (same_row(i + 1, ki.ia) && keys[i + 1].ib == ki.ib + 1) join(i + 1);
     const Key first{ki.ba, ki.bb, ki.ia + 1, ki.ib - 1, 0};
-    for (auto j = static_cast<std::size_t>(std::lower_bound(keys.begin() + i + 1, keys.end(), first, before) -
-                                           keys.begin());
-         same_row(j, ki.ia + 1) && keys[j].ib <= ki.ib + 1; ++j)
+    next = std::max(next, i + 1);
+    while (next < keys.size() && before(keys[next], first))
+      ++next;
+    for (std::size_t j = next; same_row(j, ki.ia + 1) && keys[j].ib <= ki.ib + 1; ++j)
       join(j);
   }
   // One zone per root, in the order of the roots' pair indices.

@@ -199,14 +199,30 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
   Eigen::VectorXd x_best;         // the smallest-residual iterate, for relaxed acceptance
   double best_norm = std::numeric_limits<double>::infinity();
 
+  bool retest = false;        // x met the tests and is tested again with renewed terms
+  double last_criterion = 0;  // the convergence criterion of the last iterate tested
+  // NewtonSettings::skip_likely_tangent: the iterate about to be assembled is likely to converge.
+  auto likely_converged = [&] {
+    if (!settings_.skip_likely_tangent) return false;
+    if (retest) return true;
+    if (res.iterations == 0) return last_increment <= settings_.increment_tolerance;
+    const std::vector<double>& h = res.residual_history;
+    if (h.size() < 2) return false;
+    const double r1 = h[h.size() - 1], r0 = h[h.size() - 2];
+    return r1 < r0 && r1 * r1 <= last_criterion * r0;
+  };
+
   for (int iter = 0;; ++iter) {
     double norm = std::numeric_limits<double>::quiet_NaN();
+    bool with_tangent = true;
     if (x.allFinite()) {
       for (Term* t : problem_.terms())
         t->newton_iteration(x);
-      assemble(x, lambda, r, true);
+      with_tangent = !likely_converged();
+      assemble(x, lambda, r, with_tangent);
       norm = free_norm(r);
     }
+    retest = false;
     // A correction that made the residual explode (large rotations, contact onset) is halved and
     // retried from the previous iterate, up to line_search_steps times.
     const bool exploded =
@@ -242,6 +258,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
                               : std::max({res.reference_force, std::sqrt(reaction), first_norm});
     const double criterion =
         settings_.residual_tolerance * res.reference_force + settings_.residual_floor + roundoff_force_;
+    last_criterion = criterion;
     const bool residual_ok = norm <= criterion;
     // At the round-off floor the correction is noise (‖K⁻¹‖ times round-off), so only the residual counts.
     const bool at_roundoff = norm <= roundoff_force_ && res.iterations > 0;
@@ -259,6 +276,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
       ++refreshes;
       res.residual_history.pop_back();              // x is tested again at the top, with the renewed terms
       progress_from = res.residual_history.size();  // a new problem: progress counts from here
+      retest = true;
       continue;
     }
     if (res.iterations > 0 &&
@@ -275,6 +293,7 @@ NewtonResult NewtonSolver::solve(Eigen::VectorXd& x, double lambda, const Eigen:
       return res;
     }
 
+    if (!with_tangent) assemble(x, lambda, r, true);  // it did not converge after all
     for (const PrescribedDof& p : problem_.prescribed())
       r[p.dof] = 0;
     if (!linear_.factorize(K_, symmetric)) {

@@ -76,6 +76,13 @@ struct NewtonSettings {
   /// (docs/harness-model.md, eighteenth session).
   int stagnation_window = 0;
   double stagnation_factor = 0.5;
+  /// An iterate that is likely to pass the convergence test is assembled without its tangent first
+  /// (the converged iterate's tangent is never used: a sixth of all tangents on interlock-28), and
+  /// with it only if the test fails. Likely: a solve's start within the increment tolerance of the
+  /// converged state (a column at rest), an iterate tested again with renewed terms, and an iterate
+  /// whose residual the last two predict within the criterion (r_k² / r_(k−1), while falling). The
+  /// criterion's round-off part then comes from the last tangent assembled.
+  bool skip_likely_tangent = true;
   int line_search_steps = 6;  ///< halvings tried when a correction gives a non-finite residual
   /// Growth of ‖R‖ over one iteration that also triggers halving. Infinite by default: with the MIP
   /// beam tangent the residual legitimately spikes by 1e5 before quadratic convergence, and halving

@@ -395,3 +395,39 @@ TEST_CASE("a solve that starts at its converged state takes no iteration, one mo
   REQUIRE(res.status == NewtonStatus::converged);
   CHECK(res.iterations == 1);
 }
+
+namespace {
+// r = x³ + x − λ b on one DOF: Newton converges quadratically from x = 0.
+struct CubicSpring : Term {
+  double b = 3;
+  void declare_coupling(CouplingGraph& g) const override { g.add_clique(std::vector<int>{0}); }
+  void assemble(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& r,
+                TangentScatter* K) const override {
+    r[0] += x[0] * x[0] * x[0] + x[0] - lambda * b;
+    if (K) add_scalar_stiffness(*K, 3 * x[0] * x[0] + 1);
+  }
+};
+}  // namespace
+
+TEST_CASE("the iterate that converges is assembled without its tangent", "[full][newton]") {
+  CubicSpring spring;
+  StaticProblem problem = scalar_problem(spring);
+  std::vector<int> iterations, tangents;
+  std::vector<double> solutions;
+  for (const bool skip : {false, true}) {
+    NewtonSettings s;
+    s.skip_likely_tangent = skip;
+    NewtonSolver newton(problem, s);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(9);
+    const NewtonResult res = newton.solve(x, 1.0);
+    REQUIRE(res.status == NewtonStatus::converged);
+    iterations.push_back(res.iterations);
+    tangents.push_back(newton.timings().assemblies);
+    solutions.push_back(x[0]);
+  }
+  CHECK(std::abs(solutions[1] * solutions[1] * solutions[1] + solutions[1] - 3) < 1e-9);  // x = 1.2134...
+  CHECK(iterations[0] == iterations[1]);
+  CHECK(solutions[0] == solutions[1]);
+  CHECK(tangents[0] == iterations[0] + 1);  // one per correction, and the converged iterate's
+  CHECK(tangents[1] == iterations[1]);      // one per correction only
+}
