@@ -2,7 +2,6 @@
 
 #include <amd.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
