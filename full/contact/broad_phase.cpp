@@ -83,6 +83,53 @@ std::vector<SegmentPair> find_candidate_pairs(std::span<const AxisSegment> segme
 }
 
 // ---------------------------------------------------------------------------------------------------
+// CandidateList
+
+CandidateList::CandidateList(double skin) : skin_(skin) {
+  if (!(skin > 0) || !std::isfinite(skin)) throw std::invalid_argument("CandidateList: the skin must be > 0");
+}
+
+bool CandidateList::still_covers(std::span<const AxisSegment> segments,
+                                 const BroadPhaseSettings& settings) const {
+  if (settings.margin != searched_.margin || settings.self_contact != searched_.self_contact ||
+      settings.self_exclusion != searched_.self_exclusion || segments.size() != searched_segments_.size())
+    return false;
+  // A little less than the skin, for the round-off of the box bounds (a few ulps of the coordinates).
+  const double limit = skin_ * (1 - 1e-9);
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const AxisSegment& now = segments[i];
+    const AxisSegment& then = searched_segments_[i];
+    if (now.radius != then.radius || now.beam != then.beam || now.index != then.index) return false;
+    const double moved =
+        std::max((now.a - then.a).cwiseAbs().maxCoeff(), (now.b - then.b).cwiseAbs().maxCoeff());
+    if (!(moved <= limit)) return false;  // NaN searches, and find_candidate_pairs throws
+  }
+  return true;
+}
+
+const std::vector<SegmentPair>& CandidateList::pairs(std::span<const AxisSegment> segments,
+                                                     const BroadPhaseSettings& settings,
+                                                     const BeamPairFilter& skip) {
+  require_margin(settings.margin, "CandidateList::pairs");
+  ++calls_;
+  if (!still_covers(segments, settings)) {
+    BroadPhaseSettings wide = settings;
+    wide.margin += skin_;
+    kept_ = find_candidate_pairs(segments, wide, skip);
+    searched_ = settings;
+    searched_segments_.assign(segments.begin(), segments.end());
+    ++searches_;
+  }
+  boxes_.resize(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    boxes_[i] = segment_box(segments[i], settings.margin);
+  pairs_.clear();
+  for (const SegmentPair& p : kept_)
+    if (boxes_overlap(boxes_[p.first], boxes_[p.second])) pairs_.push_back(p);
+  return pairs_;
+}
+
+// ---------------------------------------------------------------------------------------------------
 // SegmentTree
 
 void SegmentTree::build(std::span<const AxisSegment> segments, double margin) {

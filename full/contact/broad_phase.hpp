@@ -85,6 +85,45 @@ std::vector<SegmentPair> find_candidate_pairs(std::span<const AxisSegment> segme
                                               const BroadPhaseSettings& settings,
                                               const BeamPairFilter& skip = {});
 
+/// The candidate pairs of a moving set of segments, kept between calls (a Verlet list).
+///
+/// The pairs found with the margin grown by a skin s at ends P0 hold every pair whose boxes at margin m
+/// overlap at ends P, as long as no end has moved farther than s along any axis: a box's bounds move
+/// no more than its ends, lo_m(P) >= lo_(m+s)(P0) and hi_m(P) <= hi_(m+s)(P0). So a call tests only the
+/// kept pairs, by the same box test as find_candidate_pairs, and gives exactly its pairs in its order
+/// (sorted by (first, second)); it searches again with the grown margin when an end has moved
+/// farther, or when the segments (count, radii, beams, indices) or settings are not those of the last
+/// search.
+///
+/// One list serves one filter: it is not compared between calls. The list is a cache: a fresh one
+/// gives the same pairs.
+///
+/// Example:
+///   CandidateList list(1e-3);
+///   for (...) { move(segments); const auto& pairs = list.pairs(segments, settings, skip); }
+class CandidateList {
+ public:
+  /// skin [m] > 0; throws std::invalid_argument otherwise.
+  explicit CandidateList(double skin);
+  /// find_candidate_pairs(segments, settings, skip), from the kept pairs where they suffice. The
+  /// reference stays valid until the next call.
+  const std::vector<SegmentPair>& pairs(std::span<const AxisSegment> segments,
+                                        const BroadPhaseSettings& settings, const BeamPairFilter& skip = {});
+  int searches() const { return searches_; }  ///< calls that searched the tree
+  int calls() const { return calls_; }
+
+ private:
+  bool still_covers(std::span<const AxisSegment> segments, const BroadPhaseSettings& settings) const;
+
+  double skin_;
+  BroadPhaseSettings searched_{.margin = -1};   // the settings of the last search
+  std::vector<AxisSegment> searched_segments_;  // the segments at the last search
+  std::vector<SegmentPair> kept_;               // the pairs at margin + skin there
+  std::vector<SegmentPair> pairs_;              // the last call's answer
+  std::vector<AxisBox> boxes_;                  // scratch: the boxes at the call's margin
+  int searches_ = 0, calls_ = 0;
+};
+
 /// A bounding-volume tree over segment boxes that can be refitted when segments move without
 /// rebuilding. Nodes live in a flat array in depth-first order: the left child of node i is i + 1, and
 /// every subtree covers a contiguous range of the internal segment order. Leaves hold at most

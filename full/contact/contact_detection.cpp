@@ -403,7 +403,8 @@ const Enclosure* enclosure_of(const DetectionSettings& settings, int a, int b) {
 }  // namespace
 
 std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,
-                                             const DetectionSettings& settings, const ImposedSides& sides) {
+                                             const DetectionSettings& settings, const ImposedSides& sides,
+                                             CandidateList* candidates) {
   const auto& beams = model.beams();
   double smallest_radius = std::numeric_limits<double>::infinity();
   std::vector<AxisSegment> segs;
@@ -418,7 +419,11 @@ std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen
   }
   if (segs.empty()) return {};
   const double margin = settings.margin > 0 ? settings.margin : smallest_radius;
-  const auto pairs = find_candidate_pairs(segs, {.margin = margin}, settings.skip);
+  const BroadPhaseSettings broad{.margin = margin};
+  std::vector<SegmentPair> searched;
+  if (!candidates) searched = find_candidate_pairs(segs, broad, settings.skip);
+  const std::vector<SegmentPair>& pairs =
+      candidates ? candidates->pairs(segs, broad, settings.skip) : searched;
 
   std::vector<DetectedContact> out;
   for (Zone z : proximity_zones(segs, pairs)) {

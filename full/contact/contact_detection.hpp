@@ -94,8 +94,11 @@ struct DetectedContact {
   int stop_b = 0;  ///< the same on B
 };
 
+/// `candidates`, when given, keeps the broad phase's pairs between calls (CandidateList; the same
+/// contacts as without it, for one model and settings).
 std::vector<DetectedContact> detect_contacts(const BeamModel& model, const Eigen::VectorXd& x,
-                                             const DetectionSettings& settings, const ImposedSides& sides);
+                                             const DetectionSettings& settings, const ImposedSides& sides,
+                                             CandidateList* candidates = nullptr);
 
 /// The 3 node indices of element e.
 inline std::array<int, 3> element_nodes(const BeamModel& model, int e) {

@@ -25,6 +25,8 @@ ContactTerm::ContactTerm(const BeamModel& model, ContactSettings settings)
   }
   default_penalty_ = settings_.initial_penalty > 0 ? settings_.initial_penalty : 1e-3 * E * R;
   smallest_radius_ = R;
+  if (settings_.keep_candidates)
+    candidates_.emplace(settings_.detection.margin > 0 ? settings_.detection.margin : R);
 }
 
 void ContactTerm::impose_side(int beam_a, int beam_b, const Eigen::Vector3d& direction) {
@@ -125,7 +127,8 @@ void ContactTerm::regenerate(const Eigen::VectorXd& x) {
     if (!best) return Eigen::Vector3d::Zero();
     return ordered ? best->normal : Eigen::Vector3d(-best->normal);
   };
-  for (const DetectedContact& d : detect_contacts(model_, x, detection, sides_)) {
+  for (const DetectedContact& d :
+       detect_contacts(model_, x, detection, sides_, candidates_ ? &*candidates_ : nullptr)) {
     const double radius_sum = model_.properties()[model_.beams()[d.beam_a].property].section.outer_radius() +
                               model_.properties()[model_.beams()[d.beam_b].property].section.outer_radius();
     Element e{d, contact_map_axis(element_nodes(model_, d.a.element), d.a, element_nodes(model_, d.b.element),

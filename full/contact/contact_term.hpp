@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "full/contact/contact_detection.hpp"
@@ -73,6 +74,10 @@ struct ContactSettings {
   /// would otherwise have its force multiplied at once (measured: 13 times, 290 N of residual).
   double max_penalty_growth = 100;
   DetectionSettings detection;
+  /// Keep the broad phase's candidate pairs between regenerations (CandidateList, with the search
+  /// margin as its skin, or the smallest radius when the margin is 0): the same contacts, and the
+  /// segment tree searched only when some node has moved farther than the skin since its last search.
+  bool keep_candidates = true;
 };
 
 /// One contact element's state, for output and checks.
@@ -172,8 +177,9 @@ class ContactTerm final : public Term {
   ContactSettings settings_;
   ImposedSides sides_;
   std::vector<Element> elements_;
-  std::map<PairKey, double> penalties_;  // of the current solve, per beam pair (a, b) as detected
-  ContactMemory committed_;              // at the last converged step
+  std::optional<CandidateList> candidates_;  // ContactSettings::keep_candidates
+  std::map<PairKey, double> penalties_;      // of the current solve, per beam pair (a, b) as detected
+  ContactMemory committed_;                  // at the last converged step
   Eigen::VectorXd x_start_;
   Eigen::VectorXd x_regenerated_;  // where the elements were last made
   std::uint64_t revision_ = 0;

@@ -14,6 +14,7 @@
 using heddle::full::AxisSegment;
 using heddle::full::BeamPairFilter;
 using heddle::full::BroadPhaseSettings;
+using heddle::full::CandidateList;
 using heddle::full::find_candidate_pairs;
 using heddle::full::SegmentPair;
 using heddle::full::SegmentTree;
@@ -161,6 +162,62 @@ TEST_CASE("refit after moving segments gives the same pairs as a rebuild", "[ful
   }
   tree.refit(original);
   CHECK(tree.self_pairs(original, settings) == before);
+}
+
+TEST_CASE("a kept candidate list gives the tree's pairs while segments move", "[full][broad_phase]") {
+  auto segments = random_beams(31, 25, 16, 0.06, 0.005, 0.03);
+  BroadPhaseSettings settings;
+  settings.margin = 0.01;
+  settings.self_contact = true;
+  settings.self_exclusion = 1;
+  const BeamPairFilter skip = [](int a, int b) { return (a + b) % 7 == 0; };
+  const double skin = 0.02;
+  CandidateList list(skin);
+
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  for (int call = 0; call < 40; ++call) {
+    // Every end jitters by up to a quarter of the skin per axis, and the whole set drifts along x:
+    // the list must search again every few calls, and give the exact pairs at every one.
+    for (auto& s : segments) {
+      s.a += 0.25 * skin * Eigen::Vector3d(sym(g), sym(g), sym(g)) + Eigen::Vector3d(0.1 * skin, 0, 0);
+      s.b += 0.25 * skin * Eigen::Vector3d(sym(g), sym(g), sym(g)) + Eigen::Vector3d(0.1 * skin, 0, 0);
+    }
+    const std::vector<SegmentPair>& kept = list.pairs(segments, settings, skip);
+    REQUIRE(kept == find_candidate_pairs(segments, settings, skip));
+    CHECK(kept == brute_force(segments, settings, skip));
+  }
+  CHECK(list.calls() == 40);
+  CHECK(list.searches() > 1);   // the drift alone passes the skin after 10 calls
+  CHECK(list.searches() < 20);  // and most calls used the kept pairs
+}
+
+TEST_CASE("a kept candidate list searches again when it cannot answer", "[full][broad_phase]") {
+  auto segments = random_beams(41, 10, 10, 0.06, 0.005, 0.03);
+  BroadPhaseSettings settings{.margin = 0.01};
+  CandidateList list(0.005);
+  list.pairs(segments, settings);
+  list.pairs(segments, settings);
+  CHECK(list.searches() == 1);  // nothing moved
+
+  segments[3].b.y() += 0.006;  // one end past the skin along one axis
+  CHECK(list.pairs(segments, settings) == find_candidate_pairs(segments, settings));
+  CHECK(list.searches() == 2);
+
+  segments[5].radius *= 1.5;  // a thicker segment
+  CHECK(list.pairs(segments, settings) == find_candidate_pairs(segments, settings));
+  CHECK(list.searches() == 3);
+
+  settings.margin = 0.012;  // another margin
+  CHECK(list.pairs(segments, settings) == find_candidate_pairs(segments, settings));
+  CHECK(list.searches() == 4);
+
+  segments.pop_back();  // another set
+  CHECK(list.pairs(segments, settings) == find_candidate_pairs(segments, settings));
+  CHECK(list.searches() == 5);
+
+  CHECK_THROWS_AS(CandidateList(0), std::invalid_argument);
+  CHECK_THROWS_AS(list.pairs(segments, {.margin = -1}), std::invalid_argument);
 }
 
 TEST_CASE("empty input and a single segment give no pairs", "[full][broad_phase]") {
