@@ -153,24 +153,31 @@ struct HarnessRunSettings {
   /// behind the eyelets along 80 contact points that open and close from one iterate to the next;
   /// the first three retries circle there at 0.01 to 3 N, damped it converges in 132 iterations
   /// (docs/harness-model.md, twelfth session).
-  /// Then two stabilized retries (StabilizationTerm, c = 1 and 10 N/m; each step's largest drag is
+  /// Two stabilized retries (StabilizationTerm, c = 1 and 10 N/m; each step's largest drag is
   /// reported): column 1 at pick 15, step 79 converged at 1 N/m (drag 8.5e-5 N), column 4 at pick
   /// 34, step 83 only at 10 N/m (drag 7.4e-3 N; docs/harness-model.md, thirteenth session).
   /// The one without a limit on regenerations comes first (since the seventeenth session; it was
   /// third): on the whole card it is the one that most often converges, and columns 1 and 3 to pick
   /// 10 then take 6,684 and 6,654 Newton iterations instead of 7,494 and 7,464, with the same
   /// efforts.csv to the last digit (docs/harness-model.md, seventeenth session).
+  /// The stabilized ones come next (since the twenty-first session; they were last). On the whole
+  /// card the steps that fail their first try took 58,038 Newton iterations in that order, 26 % of
+  /// the card's: the secant-free and 16-regeneration retries converged 2 times in 42 tries, the
+  /// damped one 15 times in 20 at 740 iterations each, and at the five steps 62 of picks 15 to 33
+  /// every one failed (2,700 iterations) before the drag of 1 N/m converged in 5 to 7. In this order
+  /// they take 30,184 and the card 191,125 instead of 219,283, with the same paper comparison to the
+  /// printed digit (docs/harness-model.md, twenty-first session).
   std::array<SolveStrategy, 6> retry_strategies = {
       {{.friction_secant_after = 8, .max_regenerations = 0},
+       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 1},
+       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 10},
        {.friction_secant_after = -1, .max_regenerations = 8},
        {.friction_secant_after = 8, .max_regenerations = 16},
        {.friction_secant_after = 8,
         .max_regenerations = 8,
         .damping_after = 10,
         .damping = 0.3,
-        .max_iterations = 300},
-       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 1},
-       {.friction_secant_after = 8, .max_regenerations = 8, .stabilization = 10}}};
+        .max_iterations = 300}}};
   /// After a stabilized retry converged, its drag is released at the step's end by at most this many
   /// more solves (pseudo-time continuation: the anchor follows the state, c halves; release_drag in
   /// harness_simulation.cpp), so that the step ends at an equilibrium; 0: the step keeps its drag.
