@@ -114,8 +114,11 @@ struct HarnessRunSettings {
   /// 2.5e-5 m for the 0.25 mm wires). At 1e-2, the contact term's default, the T = 1.5 N, H = 50 mm
   /// heddle check circled with period 3 between renewed sets at step 14 of 20; at 0.1 it completes,
   /// and the other checks give the same forces to 1e-5 N in fewer iterations (docs/verification.md,
-  /// eleventh session).
-  double contact_settle_fraction = 0.1;
+  /// eleventh session). 0.2 (5e-5 m) since the twenty-second session: interlock-28's whole card
+  /// then takes 183,997 Newton iterations instead of 191,125 and 606 cut-backs instead of 651, its
+  /// contact regeneration time falls by a sixth, and the paper comparison moves by at most 0.7 mN
+  /// (docs/harness-model.md, twenty-second session).
+  double contact_settle_fraction = 0.2;
   /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp). Over the whole
   /// allowed penetration (1) rather than a quarter of it: a light contact between two yarns of one
   /// column (a few 10 mN, where Newton's corrections are 20 to 30 μm) sat in a 6 μm onset and Newton
