@@ -133,11 +133,12 @@ double near_element_size(const HarnessCase& c) {
 
 namespace {
 
-/// Node points of a yarn from a to b: elements of `near` within `own_reach` of its own eyelet at x_own
-/// (where it bends over the ring), 5 near (at most element_size_far) elsewhere in the heddle zone
-/// [x0, x1] (where it only passes other heddles' rods), element_size_far outside.
+/// Node points of a yarn from a to b: elements of `near` over [own_lo, own_hi] (the material that
+/// bends over its own eyelet's ring during the run), 5 near (at most element_size_far) elsewhere in
+/// the heddle zone [x0, x1] (where it only passes other heddles' rods), element_size_far outside;
+/// x measured along a → b.
 std::vector<Vector3d> yarn_points(const YarnSpec& y, double near, const Vector3d& a, const Vector3d& b,
-                                  double x0, double x1, double x_own, double own_reach) {
+                                  double x0, double x1, double own_lo, double own_hi) {
   const double L = b.x() - a.x();
   std::vector<double> s{0};  // x of the element ends
   auto run = [&](double from, double to, double h) {
@@ -146,9 +147,9 @@ std::vector<Vector3d> yarn_points(const YarnSpec& y, double near, const Vector3d
     for (int k = 1; k <= n; ++k)
       s.push_back(from + (to - from) * k / n);
   };
-  x0 = std::clamp(x0, 0.0, L);
-  x1 = std::clamp(x1, x0, L);
-  const double e0 = std::clamp(x_own - own_reach, x0, x1), e1 = std::clamp(x_own + own_reach, e0, x1);
+  x0 = std::clamp(std::min(x0, own_lo), 0.0, L);
+  x1 = std::clamp(std::max(x1, own_hi), x0, L);
+  const double e0 = std::clamp(own_lo, x0, x1), e1 = std::clamp(own_hi, e0, x1);
   const double mid = std::min(y.element_size_far, 5 * near);
   run(0, x0, y.element_size_far);
   run(x0, e0, mid);
@@ -297,11 +298,30 @@ HarnessLayout build_layout(const HarnessCase& c) {
     ly.letoff_start = Vector3d(L, yarn_y[k], letoff_z(c, as.layer));
     ly.fabric_nominal = Vector3d(0, yarn_end_y(c, as.column, as.layer), fabric_z(c, as.layer));
     ly.letoff_nominal = Vector3d(L, yarn_end_y(c, as.column, as.layer), letoff_z(c, as.layer));
-    ly.beam =
-        add_beam(h, "yarn " + std::to_string(c.heddle_number(k)), PartKind::yarn, -1, k, c.yarn.section,
-                 yarn_points(c.yarn, near_element_size(c), ly.fabric_start, ly.letoff_start,
-                             x_lo - near_margin, x_hi + near_margin, hole.x, 4 * (b + c.yarn.section.radius)),
-                 ez);
+    // The fine zone: where the yarn bends over its eyelet's ring (2 (b + r) either side of it, five
+    // of its bending lengths at interlock-28's), for every piece of the yarn that the eyelet holds
+    // during the run. The fabric end is held, so the
+    // material in the eyelet is the one at the front span's length from that end: from the
+    // starting configuration's straight yarn to an eyelet at height z, it slides along the yarn by
+    // |eyelet − fabric end| − (its starting distance), 10 mm at interlock-28's top position
+    // (55.6 mm above the fabric, 143 mm from it) and 16 mm for an 80 mm lift at 200 mm. With the
+    // fine zone fixed at ±4 (b + r) the ring then bent coarse elements: verify heddle at H = 80 mm,
+    // L1 = 200 mm, L2 = 600 mm, T = 0.8 N was 4.9 % above T (sin α + sin γ) (docs/verification.md).
+    // Through the straight starting yarn the material's x is its distance from the fabric end
+    // times cos of the yarn's slope.
+    const double reach = 2 * (b + c.yarn.section.radius);
+    const double slope_cos = L / (ly.letoff_start - ly.fabric_start).norm();
+    const double z_down = c.shed.eyelet_z_down, z_up = z_down + c.shed.opening;
+    double own_lo = hole.x, own_hi = hole.x;
+    for (const Vector3d& fabric : {ly.fabric_start, ly.fabric_nominal})
+      for (const double z : {z_start[k], z_down, z_up, std::clamp(fabric.z(), z_down, z_up)}) {
+        const double x_material = (Vector3d(hole.x, hole.y, z) - fabric).norm() * slope_cos;
+        own_lo = std::min(own_lo, x_material), own_hi = std::max(own_hi, x_material);
+      }
+    ly.beam = add_beam(h, "yarn " + std::to_string(c.heddle_number(k)), PartKind::yarn, -1, k, c.yarn.section,
+                       yarn_points(c.yarn, near_element_size(c), ly.fabric_start, ly.letoff_start,
+                                   x_lo - near_margin, x_hi + near_margin, own_lo - reach, own_hi + reach),
+                       ez);
     h.yarns.push_back(ly);
   }
 

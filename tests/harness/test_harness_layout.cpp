@@ -215,3 +215,35 @@ TEST_CASE("layout: the default eyelet ring's elements meet at their nodes within
   CHECK(coarse > 4 * std::numbers::pi / 180);
   CHECK(coarse / fine > std::pow(7.0 / 3.0, 2));
 }
+
+TEST_CASE("layout: a yarn is fine wherever its eyelet holds it during the run, after it has slid",
+          "[harness][layout]") {
+  // The fabric end is held, so as the eyelet rises by H at x_e from the fabric, the front span
+  // lengthens by √(x_e² + H²) − x_e and the yarn slides through the eyelet by that much: the
+  // material in the eyelet at the top position lay that far beyond it in the straight starting
+  // yarn. With a fine zone fixed round the eyelet, an 80 mm lift at 200 mm put a 50 mm element on
+  // the ring (docs/verification.md). A large opening makes the slide 20 mm or more here.
+  HarnessCase c = read_case(kCases / "single-heddle" / "case.toml");
+  c.shed.opening = 0.15;
+  const HarnessLayout h = build_layout(c);
+  const double near = near_element_size(c);
+  for (std::size_t k = 0; k < h.yarns.size(); ++k) {
+    const LayoutYarn& y = h.yarns[k];
+    const double x_e = c.holes[c.heddles[k].hole].x;
+    const double rise = c.shed.eyelet_z_down + c.shed.opening - y.fabric_nominal.z();
+    const double slide = std::hypot(x_e, rise) - x_e;
+    REQUIRE(slide > 0.02);
+    const std::vector<Eigen::Vector3d>& p = h.beams[y.beam].points;
+    int looked_at = 0;
+    for (std::size_t e = 0; e + 2 < p.size(); e += 2) {
+      const double x = 0.5 * (p[e].x() + p[e + 2].x());
+      // The starting eyelet, the top position's material, and 3 mm either side of both (the bend
+      // over the ring, three bending lengths).
+      if (std::abs(x - x_e) > 0.003 && std::abs(x - (x_e + slide)) > 0.003) continue;
+      ++looked_at;
+      INFO("yarn " << k + 1 << ", element at x = " << x << " m; slide " << slide << " m");
+      CHECK((p[e + 2] - p[e]).norm() <= near * (1 + 1e-9));
+    }
+    CHECK(looked_at >= static_cast<int>(2 * 0.006 / near));
+  }
+}
