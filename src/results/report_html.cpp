@@ -13,6 +13,9 @@ namespace heddle::results {
 
 namespace {
 
+// The effort curve is 2 px wide: a band that wide covers at least one whole pixel row wherever it
+// lies, so a flat curve shows its own colour. At 1.2 px a constant force drawn on a pixel boundary
+// (a tiny run whose heddles the yarns never load) came out as two rows of a pale blend.
 constexpr const char* kStyle = R"(
 body { font: 14px/1.4 system-ui, sans-serif; margin: 1.5em auto; max-width: 1140px; color: #222; }
 h1 { font-size: 1.5em; } h2 { font-size: 1.2em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
@@ -22,7 +25,7 @@ th { background: #f0f0f0; } tr:nth-child(even) td { background: #fafafa; } td.l,
 .panels { display: flex; flex-wrap: wrap; gap: 6px; }
 svg text { font: 10px system-ui, sans-serif; fill: #333; } .panel-title { font-weight: bold; }
 .plot-area { fill: #fff; stroke: #999; } .up-band { fill: #e3eefb; } .grid { stroke: #e4e4e4; }
-.pick-line { stroke: #bbb; stroke-dasharray: 2 2; } .effort { fill: none; stroke: #1f4e9c; stroke-width: 1.2; }
+.pick-line { stroke: #bbb; stroke-dasharray: 2 2; } .effort { fill: none; stroke: #1f4e9c; stroke-width: 2; }
 .peak-mark { fill: #e08000; } .blocked-mark, .swatch-blocked { fill: #c00; }
 .heat-cell { stroke: #fff; stroke-width: 0.5; } .heat-blocked { stroke: #000; stroke-width: 1.5; }
 .scale-bar { stroke: #999; } .scale-tick { stroke: #333; } .axis-title { font-weight: bold; }
