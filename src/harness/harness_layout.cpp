@@ -298,17 +298,16 @@ HarnessLayout build_layout(const HarnessCase& c) {
     ly.letoff_start = Vector3d(L, yarn_y[k], letoff_z(c, as.layer));
     ly.fabric_nominal = Vector3d(0, yarn_end_y(c, as.column, as.layer), fabric_z(c, as.layer));
     ly.letoff_nominal = Vector3d(L, yarn_end_y(c, as.column, as.layer), letoff_z(c, as.layer));
-    // The fine zone: where the yarn bends over its eyelet's ring (2 (b + r) either side of it, five
-    // of its bending lengths at interlock-28's), for every piece of the yarn that the eyelet holds
-    // during the run. The fabric end is held, so the
-    // material in the eyelet is the one at the front span's length from that end: from the
-    // starting configuration's straight yarn to an eyelet at height z, it slides along the yarn by
-    // |eyelet − fabric end| − (its starting distance), 10 mm at interlock-28's top position
-    // (55.6 mm above the fabric, 143 mm from it) and 16 mm for an 80 mm lift at 200 mm. With the
-    // fine zone fixed at ±4 (b + r) the ring then bent coarse elements: verify heddle at H = 80 mm,
-    // L1 = 200 mm, L2 = 600 mm, T = 0.8 N was 4.9 % above T (sin α + sin γ) (docs/verification.md).
-    // Through the straight starting yarn the material's x is its distance from the fabric end
-    // times cos of the yarn's slope.
+    // The fine zone: where the yarn bends over its eyelet's ring (2 (b + r) either side, five of
+    // its bending lengths at interlock-28's), for every stretch of yarn that the eyelet holds during
+    // the run. The fabric end is held, so the material in the eyelet is the one at the front span's
+    // length from that end: from the straight starting yarn to an eyelet at height z it slides
+    // along the yarn by |eyelet − fabric end| minus the starting distance, 10.6 mm at interlock-28's
+    // top position (55.6 mm above the fabric, 143 mm from it) and 16 mm for an 80 mm lift at
+    // 200 mm. With the zone fixed at ±4 (b + r) the ring then bent coarse elements: verify heddle at
+    // H = 80 mm, L1 = 200 mm, L2 = 600 mm, T = 0.8 N was 4.9 % above T (sin α + sin γ)
+    // (docs/verification.md). Along the straight starting yarn, a material point's x is its
+    // distance from the fabric end times the cosine of the yarn's slope.
     const double reach = 2 * (b + c.yarn.section.radius);
     const double slope_cos = L / (ly.letoff_start - ly.fabric_start).norm();
     const double z_down = c.shed.eyelet_z_down, z_up = z_down + c.shed.opening;
