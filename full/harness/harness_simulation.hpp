@@ -115,8 +115,9 @@ struct HarnessRunSettings {
   /// heddle check circled with period 3 between renewed sets at step 14 of 20; at 0.1 it completes,
   /// and the other checks give the same forces to 1e-5 N in fewer iterations (docs/verification.md,
   /// eleventh session). 0.2 (5e-5 m) since the twenty-second session: interlock-28's whole card
-  /// then takes 183,997 Newton iterations instead of 191,125 and 606 cut-backs instead of 651, its
-  /// contact regeneration time falls by a sixth, and the paper comparison moves by at most 0.7 mN
+  /// (measured before that session's finer yarn zone) then takes 183,997 Newton iterations instead
+  /// of 191,125 and 606 cut-backs instead of 651, its contact regeneration time falls by a sixth,
+  /// and the paper comparison moves by at most 0.7 mN on the levels and 2 mN on the block totals
   /// (docs/harness-model.md, twenty-second session).
   double contact_settle_fraction = 0.2;
   /// Quadratic onset of the normal law, g0 / allowed penetration (contact_term.hpp). Over the whole
