@@ -160,6 +160,30 @@ void HarnessSimulation::resume_from(const SimulationState& state) {
   resume_ = state;
 }
 
+void HarnessSimulation::hold_yarn_end_directors(StaticProblem& p, int node) const {
+  const Eigen::VectorXd& X = model_.reference();
+  if (!settings_.yarn_ends_pinned) {
+    for (int c = 3; c < 9; ++c)
+      p.prescribe(BeamModel::dof(node, c), X[BeamModel::dof(node, c)]);
+    return;
+  }
+  // A twist δφ about the yarn turns d1 towards d2 and d2 towards −d1: holding d1's component along
+  // d2 and d2's along d1 stops it, while a bending rotation (about d1 or d2) moves neither to first
+  // order. The layout gives yarn ends directors along the global axes (asserted), so those
+  // components are DOFs.
+  const Eigen::Vector3d d1 = X.segment<3>(BeamModel::dof(node, 3));
+  const Eigen::Vector3d d2 = X.segment<3>(BeamModel::dof(node, 6));
+  Eigen::Index i1 = 0, i2 = 0;
+  d1.cwiseAbs().maxCoeff(&i1), d2.cwiseAbs().maxCoeff(&i2);
+  if (std::abs(std::abs(d1[i1]) - d1.norm()) > 1e-12 * d1.norm() ||
+      std::abs(std::abs(d2[i2]) - d2.norm()) > 1e-12 * d2.norm() || i1 == i2)
+    throw std::logic_error("yarn end directors are not along the global axes");
+  p.prescribe(BeamModel::dof(node, 3 + static_cast<int>(i2)),
+              X[BeamModel::dof(node, 3 + static_cast<int>(i2))]);
+  p.prescribe(BeamModel::dof(node, 6 + static_cast<int>(i1)),
+              X[BeamModel::dof(node, 6 + static_cast<int>(i1))]);
+}
+
 bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, const StepCallback& on_step) {
   const int nh = case_.heddle_count();
   if (first_step == 1) x_previous_.resize(0);  // another stage moves the supports another way
@@ -206,13 +230,10 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     const Eigen::Vector3d l1 = st.move_yarn_ends || st.yarn_ends_nominal ? y.letoff_nominal : y.letoff_start;
     for (int c = 0; c < 3; ++c)
       p.prescribe(BeamModel::dof(fabric_node_[k], c), f0[c], f1[c]);
-    for (int c = 3; c < 9; ++c)
-      p.prescribe(BeamModel::dof(fabric_node_[k], c), X[BeamModel::dof(fabric_node_[k], c)]);
+    hold_yarn_end_directors(p, fabric_node_[k]);
     for (int c = 1; c < 3; ++c)
       p.prescribe(BeamModel::dof(letoff_node_[k], c), l0[c], l1[c]);
-    if (settings_.hold_letoff_directors)
-      for (int c = 3; c < 9; ++c)
-        p.prescribe(BeamModel::dof(letoff_node_[k], c), X[BeamModel::dof(letoff_node_[k], c)]);
+    if (settings_.hold_letoff_directors) hold_yarn_end_directors(p, letoff_node_[k]);
   }
   std::vector<int> reaction_index(nh, -1);
   for (std::size_t i = 0; i < p.prescribed().size(); ++i)

@@ -204,6 +204,11 @@ struct HarnessRunSettings {
   /// default torsion factor, the order of the frictional torques μ N r; on interlock-28's column 1
   /// Newton turned that end by ±0.15 rad between iterates (docs/harness-model.md, Status).
   bool hold_letoff_directors = true;
+  /// At both yarn ends hold only the directors' twist about the yarn (seed §4: the ends' displacements
+  /// are locked, not their rotations), instead of every director component. Clamped, each end has a
+  /// bending boundary layer √(EI/T) long that the 50 mm far elements cannot follow: their nodal
+  /// directors zigzag and the check at 80 mm lifts read 1.9 % high (docs/verification.md).
+  bool yarn_ends_pinned = true;
   /// With guide_bottoms, also hold each bottom's directors (the guide stops the heddle spinning
   /// about its axis, which only the cord's torsion resists). With both holds two-heddles takes 495
   /// Newton iterations instead of 1,399 and single-heddle 3,263 instead of 4,284 (Status).
@@ -305,6 +310,8 @@ class HarnessSimulation {
  private:
   struct Stage;
   bool run_stage(Stage& stage, int first_step, RunReport& rep, const StepCallback& on_step);
+  /// Holds a yarn end's directors: all of them, or only the twist (HarnessRunSettings::yarn_ends_pinned).
+  void hold_yarn_end_directors(StaticProblem& p, int node) const;
 
   SimulationState resume_;  // stage 0, step 0: from the start
   int stage_index_ = 0;     // of the stage being run

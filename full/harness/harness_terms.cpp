@@ -135,9 +135,20 @@ double StabilizationTerm::largest_force(const Eigen::VectorXd& x, double lambda)
   return f;
 }
 
+double StabilizationTerm::force_norm(const Eigen::VectorXd& x, double lambda) const {
+  double sum = 0;
+  if (c_ <= 0 || committed_.size() != x.size()) return 0;
+  for (int i : dofs_)
+    sum += std::pow(c_ * (x[i] - anchor(i, lambda)), 2);
+  return std::sqrt(sum);
+}
+
 double release_drag(NewtonSolver& newton, StabilizationTerm& stabilization, double c, double lambda,
                     int max_releases, Eigen::VectorXd& x, int& iterations) {
-  double drag = stabilization.largest_committed_force();
+  // Released until the drag, summed as the residual test sums forces (a 2-norm), is within that
+  // test: a per-DOF bound let 1e-5 N on each of a yarn's hundreds of creeping nodes add up to
+  // 2 mN on its heddle (docs/verification.md).
+  double drag = stabilization.largest_committed_norm();
   const NewtonSettings& ns = newton.settings();
   const double tolerance = ns.residual_tolerance * (ns.force_scale > 0 ? ns.force_scale : 1.0);
   for (int k = 0; k < max_releases && drag > tolerance; ++k) {
@@ -152,11 +163,11 @@ double release_drag(NewtonSolver& newton, StabilizationTerm& stabilization, doub
     }
     x = trial;
     newton.commit_step(x);
-    drag = stabilization.largest_committed_force();
+    drag = stabilization.largest_committed_norm();
     c *= 0.5;
   }
   stabilization.set_coefficient(0);
-  return drag;
+  return stabilization.largest_committed_force();
 }
 
 }  // namespace heddle::full

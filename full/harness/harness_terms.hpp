@@ -89,18 +89,25 @@ class StabilizationTerm final : public Term {
   /// A step starts at x, load factor λ, with the stage's motion per unit λ v (empty: none).
   void begin_step(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd v) {
     committed_ = x, lambda_committed_ = lambda, velocity_ = std::move(v), largest_committed_ = 0;
+    largest_committed_norm_ = 0;
   }
   /// A sub-step converged at x: its drag counts in largest_committed_force(), and the anchor moves there.
   void commit_step(const Eigen::VectorXd& x) override {
     largest_committed_ = std::max(largest_committed_, largest_force(x, lambda_seen_));
+    largest_committed_norm_ = std::max(largest_committed_norm_, force_norm(x, lambda_seen_));
     committed_ = x, lambda_committed_ = lambda_seen_;
   }
   /// c [N/m]; 0 turns the term off.
   void set_coefficient(double c) { c_ = c; }
   /// The largest drag force on one DOF at x, load factor λ [N].
   double largest_force(const Eigen::VectorXd& x, double lambda) const;
+  /// The drag forces' 2-norm over all DOFs at x, load factor λ [N]: what the drag adds to the
+  /// residual, to set against NewtonSettings' residual test.
+  double force_norm(const Eigen::VectorXd& x, double lambda) const;
   /// The largest drag force on one DOF at the converged sub-steps since begin_step [N].
   double largest_committed_force() const { return largest_committed_; }
+  /// The largest force_norm() at the converged sub-steps since begin_step [N].
+  double largest_committed_norm() const { return largest_committed_norm_; }
 
  private:
   double anchor(int i, double lambda) const {
@@ -109,19 +116,20 @@ class StabilizationTerm final : public Term {
   std::vector<int> dofs_;
   double c_ = 0;
   Eigen::VectorXd committed_, velocity_;
-  double lambda_committed_ = 0, largest_committed_ = 0;
+  double lambda_committed_ = 0, largest_committed_ = 0, largest_committed_norm_ = 0;
   mutable double lambda_seen_ = 0;  // of the last assembly: the committed state's, at commit_step
 };
 
 /// After a stabilized solve converged at load factor λ with drag, the drag is released at that λ:
 /// the anchor moves to the converged state and the solve is repeated, with c halved after each
-/// converged release (doubled back after a failed one, whose state is dropped), until the largest
-/// drag is within the residual criterion or `max_releases` solves were made. This is pseudo-time
-/// continuation (Kelley & Keyes, SIAM J. Numer. Anal. 35(2), 1998) on the viscous drag: where the
+/// converged release (doubled back after a failed one, whose state is dropped), until the drag's
+/// 2-norm over the DOFs is within the residual criterion or `max_releases` solves were made. This is
+/// pseudo-time continuation (Kelley & Keyes, SIAM J. Numer. Anal. 35(2), 1998) on the viscous drag: where the
 /// stabilized solve stopped partway through a snap (a yarn slipping past a ring), the releases let it
 /// finish at the same prescribed motion, so the step ends at an equilibrium instead of leaving its
 /// drag to the next step. Call it after the stabilized solve's commit_step, with c its coefficient.
-/// Returns the drag left [N] (the last release's; the stabilized solve's when none was needed);
+/// Returns the largest drag on one DOF left [N] (the last release's; the stabilized solve's when
+/// none was needed);
 /// adds the releases' Newton iterations to `iterations`. Leaves the term's coefficient at 0.
 double release_drag(NewtonSolver& newton, StabilizationTerm& stabilization, double c, double lambda,
                     int max_releases, Eigen::VectorXd& x, int& iterations);

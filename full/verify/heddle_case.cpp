@@ -19,7 +19,10 @@ HarnessCase heddle_check_case(const HeddleCheckSpec& spec) {
   const HeddleSpec& h = c.heddle;
   YarnSpec& y = c.yarn;
   y.tension = spec.tension;
-  y.length = spec.front + spec.back;
+  // The let-off end moves in as the legs lengthen (heddle_case.hpp): start it that much further back.
+  const double H = spec.lift;
+  const double draw_in = std::hypot(spec.front, H) - spec.front + std::hypot(spec.back, H) - spec.back;
+  y.length = spec.front + spec.back + draw_in;
   c.holes = {{spec.front, 0}};
   c.heddles = {{.column = 0, .layer = 0, .hole = 0}};
   // Down position: the lower ring's crown (inner side) touches the yarn from below.
@@ -61,6 +64,8 @@ HeddleCheckResult run_heddle_check(const HeddleCheckSpec& spec) {
     const double spring_z = c.heddle.spring_force * d.z() / d.norm();
     res.heddle_force = last.force[0] - spring_z;
     res.eyelet_lift = x[9 * crown + 2] - crown_down;
+    for (int n : sim.model().beams()[layout.yarns[0].beam].nodes)
+      res.yarn_nodes.push_back(x.segment<9>(9 * n));
     res.completed = true;
   }
   res.seconds = seconds_since(t0);

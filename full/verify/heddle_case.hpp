@@ -3,9 +3,11 @@
 /// `heddle verify heddle`: one heddle lifting one frictionless yarn (seed §6.1, Fig. 15).
 ///
 /// The yarn runs straight along x from its fabric end (x = 0, z = 0, held) to its let-off end
-/// (x = L1 + L2, z = 0, y and z held, tension T along x); the heddle hangs at x = L1 with its lower
-/// ring's crown touching the yarn from below. Lifting the heddle top by H lifts the yarn at the
-/// eyelet by H; frictionless, the tension is T on both legs, and the yarn pulls the heddle down by
+/// (x = L1 + L2 + s, z = 0, y and z held, tension T along x); the heddle hangs at x = L1 with its
+/// lower ring's crown touching the yarn from below. Lifting the heddle top by H lifts the yarn at the
+/// eyelet by H and draws the let-off end in by the legs' growth s = √(L1² + H²) − L1 + √(L2² + H²) − L2,
+/// so that at the lift it is L2 behind the eyelet, as a let-off roller fixed in space would be.
+/// Frictionless, the tension is T on both legs, and the yarn pulls the heddle down by
 ///
 ///     F = T (sin α + sin γ),   α = atan(H / L1),   γ = atan(H / L2).
 ///
@@ -33,6 +35,9 @@ struct HeddleCheckResult {
   double eyelet_lift = 0;   ///< rise of the lower crown from the down position [m]
   int steps = 0, iterations = 0, cutbacks = 0;
   double seconds = 0;
+  /// The yarn's nodes from the fabric end to the let-off end at the last step: positions and
+  /// directors (d1, d2), 9 values each [m, -].
+  std::vector<Eigen::Matrix<double, 9, 1>> yarn_nodes;
   double relative_error() const { return (heddle_force - reference) / reference; }
 };
 

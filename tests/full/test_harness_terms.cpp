@@ -114,6 +114,7 @@ TEST_CASE("stabilization: drag against the departure from the stage's motion, ta
   CHECK(r[9 * n + 1] == 0);
   CHECK(std::abs(r.sum() - 2 * 7 * 0.002) < 1e-15);
   CHECK(drag.largest_force(x, 0.5) == Approx(7 * 0.002).epsilon(1e-12));
+  CHECK(drag.force_norm(x, 0.5) == Approx(7 * 0.002 * std::sqrt(2.0)).epsilon(1e-12));
   // On the anchor's path the force is zero: steady motion is not resisted.
   Eigen::VectorXd on_path = x0 + (0.9 - 0.3) * v;
   CHECK(residual(drag, on_path, 0.9).norm() < 1e-15);
@@ -128,19 +129,22 @@ TEST_CASE("stabilization: drag against the departure from the stage's motion, ta
   drag.commit_step(x);
   CHECK(residual(drag, x, 0.5).norm() < 1e-15);
   CHECK(drag.largest_committed_force() == Approx(7 * 0.002).epsilon(1e-12));
+  CHECK(drag.largest_committed_norm() == Approx(7 * 0.002 * std::sqrt(2.0)).epsilon(1e-12));
 }
 
 TEST_CASE("stabilization: releasing the drag ends at the unstabilized equilibrium") {
   // A cantilever 0.8 m long (r = 2 mm, E = 70 GPa; tip stiffness 3 EI / L³ = 5.2 N/m) with a
   // small tip load: solved plainly, and with a drag of c = 20 N/m anchored at the unloaded state,
   // which holds the tip back to about a fifth of its deflection. The releases must bring it to the
-  // plain solution: an independent solve of the same equilibrium.
+  // plain solution: an independent solve of the same equilibrium. 40 elements: the drag left on
+  // each of 240 DOFs adds up, so the release must judge the drags' norm, not the largest one.
   BeamModel model;
   const SectionMoments section = SectionMoments::circle(2e-3);
   const int prop = model.add_property("beam", section, {.young = 70e9, .poisson = 0.3});
-  const int tip = model.add_straight_beam("beam", {0, 0, 0}, {0.8, 0, 0}, {0, 1, 0}, 8, prop).nodes.back();
+  const int tip = model.add_straight_beam("beam", {0, 0, 0}, {0.8, 0, 0}, {0, 1, 0}, 40, prop).nodes.back();
   const double P = 0.05 * 3 * 70e9 * section.I1 / (0.8 * 0.8);  // tip deflection 5 % of L, linearly
   const Eigen::VectorXd X = model.reference();
+  double drag_norm_left = 0;
   auto solve = [&](double c, int releases, double* drag_left, int* release_iterations) {
     BeamTerm beams(model);
     NodalLoadTerm load({{BeamModel::dof(tip, 1), P}});
@@ -165,6 +169,7 @@ TEST_CASE("stabilization: releasing the drag ends at the unstabilized equilibriu
       *drag_left = drag.largest_committed_force();
       *release_iterations = 0;
       *drag_left = release_drag(newton, drag, c, 1, releases, x, *release_iterations);
+      drag_norm_left = drag.largest_committed_norm();
     }
     return x;
   };
@@ -179,7 +184,8 @@ TEST_CASE("stabilization: releasing the drag ends at the unstabilized equilibriu
     int iterations = 0;
     const Eigen::VectorXd held = solve(20, 0, &drag, &iterations);
     CHECK(held[BeamModel::dof(tip, 1)] < 0.5 * deflection);
-    CHECK(drag > 0.1 * P);
+    CHECK(drag_norm_left > 0.1 * P);
+    CHECK(drag <= drag_norm_left);
     CHECK(iterations == 0);
   }
   SECTION("released: the plain equilibrium, with the drag within the residual criterion") {
@@ -187,6 +193,7 @@ TEST_CASE("stabilization: releasing the drag ends at the unstabilized equilibriu
     int iterations = 0;
     const Eigen::VectorXd released = solve(20, 40, &drag, &iterations);
     CHECK(drag <= 1e-10 * P);
+    CHECK(drag_norm_left <= 1e-10 * P);
     CHECK(iterations > 0);
     CHECK(std::abs(released[BeamModel::dof(tip, 1)] - deflection) < 1e-6 * deflection);
     CHECK((released - plain).lpNorm<Eigen::Infinity>() < 1e-6 * deflection);
