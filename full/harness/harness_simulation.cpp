@@ -167,21 +167,16 @@ void HarnessSimulation::hold_yarn_end_directors(StaticProblem& p, int node) cons
       p.prescribe(BeamModel::dof(node, c), X[BeamModel::dof(node, c)]);
     return;
   }
-  // A twist δφ about the yarn turns d1 towards d2 and d2 towards −d1: holding d1's component along
-  // d2 and d2's along d1 stops it, while a bending rotation (about d1 or d2) moves neither to first
-  // order. The layout gives yarn ends directors along the global axes (asserted), so those
-  // components are DOFs.
-  const Eigen::Vector3d d1 = X.segment<3>(BeamModel::dof(node, 3));
+  // A twist δφ about the yarn turns d1 along d2 (δd1 = ±δφ d2): holding d1's component on the
+  // global axis where d2 is largest stops it. A bending rotation about d1 leaves d1 alone, one about
+  // d2 moves d1 along the yarn, which is nearly normal to that axis (the small remainder asks a
+  // twist of the torsionally soft yarn, not a moment). d2 turning about the yarn against d1 is the
+  // cross-section's shear, which is elastic.
   const Eigen::Vector3d d2 = X.segment<3>(BeamModel::dof(node, 6));
-  Eigen::Index i1 = 0, i2 = 0;
-  d1.cwiseAbs().maxCoeff(&i1), d2.cwiseAbs().maxCoeff(&i2);
-  if (std::abs(std::abs(d1[i1]) - d1.norm()) > 1e-12 * d1.norm() ||
-      std::abs(std::abs(d2[i2]) - d2.norm()) > 1e-12 * d2.norm() || i1 == i2)
-    throw std::logic_error("yarn end directors are not along the global axes");
-  p.prescribe(BeamModel::dof(node, 3 + static_cast<int>(i2)),
-              X[BeamModel::dof(node, 3 + static_cast<int>(i2))]);
-  p.prescribe(BeamModel::dof(node, 6 + static_cast<int>(i1)),
-              X[BeamModel::dof(node, 6 + static_cast<int>(i1))]);
+  Eigen::Index axis = 0;
+  d2.cwiseAbs().maxCoeff(&axis);
+  const int dof = BeamModel::dof(node, 3 + static_cast<int>(axis));
+  p.prescribe(dof, X[dof]);
 }
 
 bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, const StepCallback& on_step) {

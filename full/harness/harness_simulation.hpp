@@ -199,7 +199,8 @@ struct HarnessRunSettings {
   /// harness); the spring still pulls it down. Without it a heddle is a pendulum whose sideways
   /// stiffness (spring force / length, a few N/m) Newton overshoots into the yarns.
   bool guide_bottoms = true;
-  /// Hold the let-off end's directors (a creel that keeps the yarn from spinning about its axis).
+  /// Hold the let-off end's directors, their twist only with yarn_ends_pinned (a creel that keeps
+  /// the yarn from spinning about its axis).
   /// Free, the 0.85 m span behind the eyelets has a torsional stiffness of about 4e-7 N m/rad at the
   /// default torsion factor, the order of the frictional torques μ N r; on interlock-28's column 1
   /// Newton turned that end by ±0.15 rad between iterates (docs/harness-model.md, Status).
@@ -207,7 +208,8 @@ struct HarnessRunSettings {
   /// At both yarn ends hold only the directors' twist about the yarn (seed §4: the ends' displacements
   /// are locked, not their rotations), instead of every director component. Clamped, each end has a
   /// bending boundary layer √(EI/T) long that the 50 mm far elements cannot follow: their nodal
-  /// directors zigzag and the check at 80 mm lifts read 1.9 % high (docs/verification.md).
+  /// directors zigzag, and the check at an 80 mm lift over 200 mm read 1 % higher (+1.89 % against
+  /// +0.92 % pinned, T = 0.8 N; docs/verification.md).
   bool yarn_ends_pinned = true;
   /// With guide_bottoms, also hold each bottom's directors (the guide stops the heddle spinning
   /// about its axis, which only the cord's torsion resists). With both holds two-heddles takes 495
