@@ -66,7 +66,7 @@ TEST_CASE("heddle: an 80 mm lift over 200 mm, with pinned yarn ends and the let-
   // far less than 1 mm; without the draw-in it would be 21 mm short).
   CHECK(std::abs(y.back()[0] - (spec.front + spec.back)) < 1e-3);
   // Pinned, not clamped: the front leg is straight right up to the fabric end, whose director turned
-  // with it (a clamped end has a boundary layer that puts the leg's line 0.35 mm below the end).
+  // with it (a clamped end has a boundary layer that puts the leg's line 0.43 mm below the end here).
   const Line front = fit_line(y, 0.05 * spec.front, 0.6 * spec.front);
   REQUIRE(front.points >= 2);
   CHECK(std::abs(front.z_at_0) < 1e-5);
