@@ -248,12 +248,12 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
   for (const PrescribedDof& d : p.prescribed())
     if (d.dof % kNodeDofs < 3) motion = std::max(motion, std::abs(d.end - d.start) * h);
   const double sub = h / std::max(1.0, std::ceil(motion / settings_.max_motion_per_solve - 1e-9));
-  LoadPath path(newton, {.initial_step = sub,
-                         .min_step = sub / std::pow(2.0, settings_.max_cutbacks_per_step),
-                         .max_step = sub,
-                         .growth = 2,
-                         .max_failures_after_progress = settings_.max_failures_after_progress,
-                         .extrapolate = settings_.predictor});
+  const StepSettings retry_steps{.initial_step = sub,
+                                 .min_step = sub / std::pow(2.0, settings_.max_cutbacks_per_step),
+                                 .max_step = sub,
+                                 .growth = 2,
+                                 .max_failures_after_progress = settings_.max_failures_after_progress,
+                                 .extrapolate = settings_.predictor};
   // Timings go into the report however the stage ends.
   auto add_timings_to = [&](RunReport& to) {
     to.assembly_seconds += newton.timings().assembly_seconds;
@@ -274,6 +274,12 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
         (r.damping_after >= 0 && r.damping != 1) ||
         (r.max_iterations > 0 && r.max_iterations != settings_.newton.max_iterations) || r.stabilization > 0)
       retries.push_back(&r);
+  // The first try gives up sooner where retries follow it (first_try_cutbacks).
+  StepSettings first_steps = retry_steps;
+  if (!retries.empty())
+    first_steps.min_step =
+        sub / std::pow(2.0, std::min(settings_.first_try_cutbacks, settings_.max_cutbacks_per_step));
+  LoadPath first_try(newton, first_steps), path(newton, retry_steps);
   for (int s = first_step; s <= st.steps; ++s) {
     if (stop_) {
       rep.failure = "stopped";
@@ -286,7 +292,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
     if (!retries.empty()) memory_before = contact_->memory();
     // The predictor goes on with the stage's motion over its last step (none at a stage's start).
     const Eigen::VectorXd* last_step_start = x_previous_.size() == x_.size() ? &x_previous_ : nullptr;
-    PathResult res = path.follow(x_, (s - 1) * h, s * h, {}, last_step_start, h);
+    PathResult res = first_try.follow(x_, (s - 1) * h, s * h, {}, last_step_start, h);
     int retried = 0;
     double stabilization_force = 0;
     for (std::size_t k = 0; !res.completed && k < retries.size(); ++k) {
