@@ -19,6 +19,10 @@ option(HEDDLE_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(HEDDLE_BUILD_TESTS "Build the Catch2 test executables" ON)
 option(HEDDLE_BUILD_BENCH "Build the benchmark commands in bench/" ON)
 option(HEDDLE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; docs/fuzzing.md)" OFF)
+# -march=native: the compiler may use every instruction of the building machine's CPU (AVX-512 on
+# the dev machine: interlock-28's whole card in 0.95 of the time, docs/benchmarks.md), but the
+# binary then runs only on CPUs that have them. Off by default; the sanitizer build never has it.
+option(HEDDLE_NATIVE "Optimize for the building machine's CPU (-march=native)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(spectra REQUIRED)
@@ -37,6 +41,21 @@ if(HEDDLE_SANITIZE)
   target_compile_options(heddle_sanitizers INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                      -fno-sanitize-recover=undefined)
   target_link_options(heddle_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+# For every target of the build alike: Eigen's fixed-size objects take the vector width's
+# alignment, so objects compiled with different -march would not agree on their layout.
+if(HEDDLE_NATIVE AND NOT HEDDLE_SANITIZE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native HEDDLE_HAS_MARCH_NATIVE)
+  if(HEDDLE_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+    # GCC 12's AVX-512 intrinsics initialize their undefined vectors from themselves, and every
+    # inlined use raises a false -Wmaybe-uninitialized (GCC bug 105593, fixed in GCC 13): hundreds
+    # through Eigen. The sanitizer build, which is portable, keeps the warning for our code.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      add_compile_options(-Wno-maybe-uninitialized)
+    endif()
+  endif()
 endif()
 add_library(heddle_options INTERFACE)
 target_link_libraries(heddle_options INTERFACE heddle_warnings heddle_sanitizers)
