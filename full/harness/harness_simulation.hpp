@@ -87,8 +87,8 @@ struct HarnessRunSettings {
   /// Newton iterations, and the retry without a limit on regenerations then converged in 33 to 160.
   /// Columns 1, 3, 5 and 7 to pick 10: 24,019 Newton iterations instead of 26,184, forces within
   /// 2.2 mN (0 beyond 1 mN on columns 1, 5 and 7; no cut-back at all on the first try: 6,010 and
-  /// 7,383 on columns 1 and 5 instead of 5,702 and 7,045; two: 5,854 and 7,310; docs/harness-model.md,
-  /// twenty-fourth session).
+  /// 7,383 on columns 1 and 5 instead of 5,702 and 7,045; two: 5,854 and 7,310). The whole card:
+  /// 164,589 instead of 168,379, efforts within 2.5 mN (docs/harness-model.md, twenty-fourth session).
   int first_try_cutbacks = 1;
   /// ... or this many failed sub-steps in a row once a sub-step of the step has converged, and the
   /// step goes to its retries (StepSettings::max_failures_after_progress; 0: no such limit). On
