@@ -12,8 +12,9 @@ TEST_CASE("heddle: the yarn pulls the heddle with T (sin a + sin g)", "[full][ha
   struct Geometry {
     double lift, front, back, tension;
   };
-  // Away from the paper's 158/853 mm and 0.5 N; crown forces 0.06 to 0.22 N. Above about 0.5 N of
-  // crown force the contact does not converge yet (docs/verification.md).
+  // Away from the paper's 158/853 mm and 0.5 N; crown forces 0.06 to 0.22 N, which run in seconds.
+  // Larger ones (to 0.6 N: 80 mm over 200 / 600 mm at T = 1.2 N) are in docs/verification.md's
+  // sweep, and the 80 mm lift is the test below.
   for (const Geometry g :
        {Geometry{0.025, 0.21, 0.74, 0.37}, Geometry{0.045, 0.25, 0.6, 0.4}, Geometry{0.035, 0.3, 0.5, 1.2}}) {
     const HeddleCheckResult r =
