@@ -279,7 +279,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
   if (!retries.empty())
     first_steps.min_step =
         sub / std::pow(2.0, std::min(settings_.first_try_cutbacks, settings_.max_cutbacks_per_step));
-  LoadPath first_try(newton, first_steps), path(newton, retry_steps);
+  LoadPath first_try(newton, first_steps), retry_path(newton, retry_steps);
   for (int s = first_step; s <= st.steps; ++s) {
     if (stop_) {
       rep.failure = "stopped";
@@ -312,7 +312,7 @@ bool HarnessSimulation::run_stage(Stage& st, int first_step, RunReport& rep, con
         stabilization.begin_step(
             x_, (s - 1) * h,
             x_previous_.size() == x_.size() ? Eigen::VectorXd((x_ - x_previous_) / h) : Eigen::VectorXd());
-      PathResult again = path.follow(x_, (s - 1) * h, s * h, {}, last_step_start, h);
+      PathResult again = retry_path.follow(x_, (s - 1) * h, s * h, {}, last_step_start, h);
       if (again.completed) stabilization_force = stabilization.largest_committed_force();
       if (again.completed && retry.stabilization > 0)
         stabilization_force = release_drag(newton, stabilization, retry.stabilization, s * h,

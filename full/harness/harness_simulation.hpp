@@ -83,8 +83,8 @@ struct HarnessRunSettings {
   /// ... on its first try, after which the step goes to its retries (retry_strategies), which keep
   /// max_cutbacks_per_step. A first try that fails at the whole sub-step and at its half seldom
   /// converges at a smaller one: on interlock-28 at steps 59 and 62 of the picks where four heddles
-  /// of a column go down together, it went on to 1/8 and failed there again after 150 to 235
-  /// Newton iterations, and the retry without a limit on regenerations then converged in 33 to 160.
+  /// of a column go down together, it went on to 1/8 and failed there again after 144 to 238
+  /// Newton iterations, and the retry without a limit on regenerations then converged in 33 to 161.
   /// Columns 1, 3, 5 and 7 to pick 10: 24,019 Newton iterations instead of 26,184, forces within
   /// 2.2 mN (0 beyond 1 mN on columns 1, 5 and 7; no cut-back at all on the first try: 6,010 and
   /// 7,383 on columns 1 and 5 instead of 5,702 and 7,045; two: 5,854 and 7,310). The whole card:
